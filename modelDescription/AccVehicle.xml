@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AccVehicle" guid="{5b6488ac-a0fa-89bd-6f24-32a80e27159c}" description="Adaptive cruise control closed loop: AccController driving the Powertrain vehicle behind a leader" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AccVehicle" guid="{f77a40bb-a755-561b-8d74-7e458c7cc042}" description="Adaptive cruise control closed loop: AccController driving the Powertrain vehicle behind a leader" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="AccVehicle" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="AccVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -327,16 +327,16 @@
     <ScalarVariable name="leader_position" valueReference="75" description="Position of the leader along the lane, measured like distance from the ego's front at the start time: initial_gap at the start, gap = leader_position - distance" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="der(engine_speed)" valueReference="76" description="Engine (and impeller) speed, held between min_engine_speed and max_engine_speed" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(engine_speed)" valueReference="76" description="Time derivative of engine_speed" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="56"/>
     </ScalarVariable>
-    <ScalarVariable name="der(vehicle_speed)" valueReference="77" description="Vehicle speed v, forward positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(vehicle_speed)" valueReference="77" description="Time derivative of vehicle_speed" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="65"/>
     </ScalarVariable>
-    <ScalarVariable name="der(distance)" valueReference="78" description="Distance travelled since the start, the integral of the vehicle speed" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(distance)" valueReference="78" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="67"/>
     </ScalarVariable>
-    <ScalarVariable name="der(leader_position)" valueReference="79" description="Position of the leader along the lane, measured like distance from the ego's front at the start time: initial_gap at the start, gap = leader_position - distance" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(leader_position)" valueReference="79" description="Time derivative of leader_position" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="76"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Bicycle2Dof" guid="{763ceb40-173d-707f-b1d8-679f0b9a14fd}" description="2DOF bicycle handling model: lateral velocity and yaw rate at constant speed, side-force and side-wind disturbances, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Bicycle2Dof" guid="{e6641aa7-a9a5-04b6-3666-5bc0eab7dfa1}" description="2DOF bicycle handling model: lateral velocity and yaw rate at constant speed, side-force and side-wind disturbances, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Bicycle2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Bicycle2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -271,19 +271,19 @@
     <ScalarVariable name="solver_tolerance" valueReference="50" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lateral_velocity)" valueReference="51" description="Lateral velocity v_y of the vehicle reference point in body axes, left positive (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(lateral_velocity)" valueReference="51" description="Time derivative of lateral_velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="21"/>
     </ScalarVariable>
-    <ScalarVariable name="der(yaw_rate)" valueReference="52" description="Yaw rate r about the vertical axis, left positive (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(yaw_rate)" valueReference="52" description="Time derivative of yaw_rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="20"/>
     </ScalarVariable>
-    <ScalarVariable name="der(position_x)" valueReference="53" description="Earth-fixed X position of the vehicle reference point (CG) from its start, along the initial heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(position_x)" valueReference="53" description="Time derivative of position_x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="46"/>
     </ScalarVariable>
-    <ScalarVariable name="der(position_y)" valueReference="54" description="Earth-fixed Y position of the vehicle reference point (CG) from its start, to the left of the initial heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(position_y)" valueReference="54" description="Time derivative of position_y" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="47"/>
     </ScalarVariable>
-    <ScalarVariable name="der(yaw_angle)" valueReference="55" description="Yaw angle from the earth-fixed X axis to the vehicle x axis, left positive (not wrapped)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(yaw_angle)" valueReference="55" description="Time derivative of yaw_angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="48"/>
     </ScalarVariable>
   </ModelVariables>

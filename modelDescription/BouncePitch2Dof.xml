@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BouncePitch2Dof" guid="{793f03bd-b6ac-034a-cae6-eedaaaeeb4c5}" description="Bounce and pitch, 2 DOF: rigid body on front and rear suspensions standing on the road (no wheel masses)" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BouncePitch2Dof" guid="{23b71f92-3a43-e9fa-2085-3cbd9b53918f}" description="Bounce and pitch, 2 DOF: rigid body on front and rear suspensions standing on the road (no wheel masses)" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BouncePitch2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="BouncePitch2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -208,16 +208,16 @@
     <ScalarVariable name="solver_tolerance" valueReference="40" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_displacement)" valueReference="41" description="Body vertical displacement at the centre of gravity from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_displacement)" valueReference="41" description="Time derivative of body_displacement" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="19"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pitch_angle)" valueReference="42" description="Body pitch angle from static equilibrium, positive nose down (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(pitch_angle)" valueReference="42" description="Time derivative of pitch_angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="22"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_velocity)" valueReference="43" description="Body vertical velocity at the centre of gravity, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_velocity)" valueReference="43" description="Time derivative of body_velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="20"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pitch_rate)" valueReference="44" description="Body pitch rate, positive nose down" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(pitch_rate)" valueReference="44" description="Time derivative of pitch_rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="23"/>
     </ScalarVariable>
   </ModelVariables>

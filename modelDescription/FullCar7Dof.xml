@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar7Dof" guid="{773368b3-93bc-9e5f-484a-8c42f9226790}" description="Full-car ride model, 7 DOF: body bounce, pitch and roll, four wheel masses, front and rear anti-roll bars" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar7Dof" guid="{2d5f9025-67ba-facb-6223-6e3f427fa8e2}" description="Full-car ride model, 7 DOF: body bounce, pitch and roll, four wheel masses, front and rear anti-roll bars" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar7Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="FullCar7Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -390,46 +390,46 @@
     <ScalarVariable name="solver_tolerance" valueReference="96" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_displacement)" valueReference="97" description="Body vertical displacement at the centre of gravity from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_displacement)" valueReference="97" description="Time derivative of body_displacement" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="36"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pitch_angle)" valueReference="98" description="Body pitch angle from static equilibrium, positive nose down (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(pitch_angle)" valueReference="98" description="Time derivative of pitch_angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="39"/>
     </ScalarVariable>
-    <ScalarVariable name="der(roll_angle)" valueReference="99" description="Body roll angle from static equilibrium, positive lifting the left side (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(roll_angle)" valueReference="99" description="Time derivative of roll_angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="42"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_displacement_fl)" valueReference="100" description="Vertical displacement of the front left wheel centre from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_displacement_fl)" valueReference="100" description="Time derivative of wheel_displacement_fl" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="47"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_displacement_fr)" valueReference="101" description="Vertical displacement of the front right wheel centre from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_displacement_fr)" valueReference="101" description="Time derivative of wheel_displacement_fr" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="55"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_displacement_rl)" valueReference="102" description="Vertical displacement of the rear left wheel centre from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_displacement_rl)" valueReference="102" description="Time derivative of wheel_displacement_rl" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="63"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_displacement_rr)" valueReference="103" description="Vertical displacement of the rear right wheel centre from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_displacement_rr)" valueReference="103" description="Time derivative of wheel_displacement_rr" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="71"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_velocity)" valueReference="104" description="Body vertical velocity at the centre of gravity, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_velocity)" valueReference="104" description="Time derivative of body_velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="37"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pitch_rate)" valueReference="105" description="Body pitch rate, positive nose down" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(pitch_rate)" valueReference="105" description="Time derivative of pitch_rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="40"/>
     </ScalarVariable>
-    <ScalarVariable name="der(roll_rate)" valueReference="106" description="Body roll rate, positive lifting the left side" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(roll_rate)" valueReference="106" description="Time derivative of roll_rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="43"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_velocity_fl)" valueReference="107" description="Vertical velocity of the front left wheel centre, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_velocity_fl)" valueReference="107" description="Time derivative of wheel_velocity_fl" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="48"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_velocity_fr)" valueReference="108" description="Vertical velocity of the front right wheel centre, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_velocity_fr)" valueReference="108" description="Time derivative of wheel_velocity_fr" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="56"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_velocity_rl)" valueReference="109" description="Vertical velocity of the rear left wheel centre, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_velocity_rl)" valueReference="109" description="Time derivative of wheel_velocity_rl" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="64"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_velocity_rr)" valueReference="110" description="Vertical velocity of the rear right wheel centre, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_velocity_rr)" valueReference="110" description="Time derivative of wheel_velocity_rr" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="72"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KinematicBicycle" guid="{d3b9dbed-e0a0-c609-ac12-19b7f924ad5a}" description="Kinematic bicycle (lateral vehicle kinematic model): path from speed and front/rear steer angles, no tire slip" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KinematicBicycle" guid="{88f7789e-faba-d9cc-1f64-529be7762a2a}" description="Kinematic bicycle (lateral vehicle kinematic model): path from speed and front/rear steer angles, no tire slip" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="KinematicBicycle" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="KinematicBicycle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -123,13 +123,13 @@
     <ScalarVariable name="solver_tolerance" valueReference="21" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(position_x)" valueReference="22" description="Earth-fixed X position of the vehicle reference point (CG) from its start, along the initial heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(position_x)" valueReference="22" description="Time derivative of position_x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="17"/>
     </ScalarVariable>
-    <ScalarVariable name="der(position_y)" valueReference="23" description="Earth-fixed Y position of the vehicle reference point (CG) from its start, to the left of the initial heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(position_y)" valueReference="23" description="Time derivative of position_y" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="18"/>
     </ScalarVariable>
-    <ScalarVariable name="der(yaw_angle)" valueReference="24" description="Yaw angle from the earth-fixed X axis to the vehicle x axis, left positive (not wrapped)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(yaw_angle)" valueReference="24" description="Time derivative of yaw_angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="19"/>
     </ScalarVariable>
   </ModelVariables>

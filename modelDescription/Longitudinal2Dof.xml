@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Longitudinal2Dof" guid="{eebd4ff1-e0e8-e263-40e5-84c2321b2a56}" description="Longitudinal quarter vehicle, 2 DOF (speed, wheel spin) with brake hydraulics and ABS" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="Longitudinal2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Longitudinal2Dof" guid="{d877fac6-29c8-a7b6-1bb6-6d9105092ac9}" description="Longitudinal quarter vehicle, 2 DOF (speed, wheel spin) with brake hydraulics and ABS" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="4">
+  <ModelExchange modelIdentifier="Longitudinal2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Longitudinal2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -177,159 +177,163 @@
     <ScalarVariable name="abs_releasing" valueReference="22" description="ABS valve in release position since the last sample (discrete state)" causality="local" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="abs_active" valueReference="23" description="ABS regulating: it has released pressure in this brake application and the vehicle is faster than abs_minimum_speed" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <ScalarVariable name="test_brake" valueReference="24" description="Built-in brake manoeuvre added to the brake inputs; set to false when a driver or controller brakes" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="test_brake_pressure" valueReference="25" description="Driver brake pressure of the built-in full brake (the example's PBmax)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="10342135.939752541" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="test_brake_start" valueReference="26" description="Time at which the built-in brake manoeuvre applies the brake" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drive_torque" valueReference="27" description="Drive torque on the wheel from the powertrain, forward positive" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="brake_torque" valueReference="28" description="Brake torque applied directly (from a brake model outside this FMU), not modulated by the ABS" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="brake_pressure" valueReference="29" description="Driver's brake pressure; the hydraulics and the ABS apply at most this pressure (brake torque brake_gain times the applied pressure)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="road_grade" valueReference="30" description="Road grade angle, uphill positive" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.5" max="1.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="head_wind" valueReference="31" description="Wind speed against the direction of travel (negative: tail wind)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="friction_scale" valueReference="32" description="Factor on friction_coefficient for a changing surface (1: the surface of friction_coefficient)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0" min="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle_speed" valueReference="33" description="Vehicle speed v" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_speed" valueReference="34" description="Wheel angular speed omega" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <ScalarVariable name="longitudinal_slip" valueReference="35" description="ISO longitudinal slip (r omega - v)/max(|v|, low_speed_threshold): 0 rolling freely, -1 locked; the ABS's braking slip is its negative" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1" displayUnit="%"/>
-    </ScalarVariable>
-    <ScalarVariable name="longitudinal_tire_force" valueReference="36" description="Longitudinal tire force Fx from slip, forward positive (braking negative); 0 at rest, where static friction holds" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_load" valueReference="37" description="Vertical load on the tire, wheel_load_share m g cos(grade)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="rolling_resistance_force" valueReference="38" description="Rolling-resistance force F_rr, negative when rolling forward; acts as the moment r F_rr on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="aerodynamic_drag" valueReference="39" description="Aerodynamic drag force, positive against the direction of travel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="longitudinal_acceleration" valueReference="40" description="Vehicle acceleration v', forward positive" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2" displayUnit="g"/>
-    </ScalarVariable>
-    <ScalarVariable name="deceleration" valueReference="41" description="Vehicle deceleration -v', positive when braking" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2" displayUnit="g"/>
-    </ScalarVariable>
-    <ScalarVariable name="applied_brake_torque" valueReference="42" description="Brake torque actually applied: brake_gain times the applied pressure plus brake_torque" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="applied_brake_pressure" valueReference="43" description="Brake pressure after hydraulics and ABS" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_locked" valueReference="44" description="Wheel held at rest by its brake (discrete state)" causality="local" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_spin_direction" valueReference="45" description="Spin direction used for the brake torque in the current substep: 1, -1, or 0 before the first (discrete state)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="brake_pressure_limit" valueReference="23" description="Brake pressure held at a limit (discrete state): 1 at the driver's pressure, -1 at 0, 0 free" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="distance" valueReference="46" description="Distance travelled since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="brake_pressure_held_command" valueReference="24" description="Driver's pressure at the last update of the pressure limits (discrete state): the pressure is held at it while brake_pressure_limit = 1" causality="local" variability="discrete" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="abs_active" valueReference="25" description="ABS regulating: it has released pressure in this brake application and the vehicle is faster than abs_minimum_speed" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="test_brake" valueReference="26" description="Built-in brake manoeuvre added to the brake inputs; set to false when a driver or controller brakes" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="test_brake_pressure" valueReference="27" description="Driver brake pressure of the built-in full brake (the example's PBmax)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="10342135.939752541" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="test_brake_start" valueReference="28" description="Time at which the built-in brake manoeuvre applies the brake" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive_torque" valueReference="29" description="Drive torque on the wheel from the powertrain, forward positive" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="brake_torque" valueReference="30" description="Brake torque applied directly (from a brake model outside this FMU), not modulated by the ABS" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="brake_pressure" valueReference="31" description="Driver's brake pressure; the hydraulics and the ABS apply at most this pressure (brake torque brake_gain times the applied pressure)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road_grade" valueReference="32" description="Road grade angle, uphill positive" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.5" max="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="head_wind" valueReference="33" description="Wind speed against the direction of travel (negative: tail wind)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_scale" valueReference="34" description="Factor on friction_coefficient for a changing surface (1: the surface of friction_coefficient)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle_speed" valueReference="35" description="Vehicle speed v" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_speed" valueReference="36" description="Wheel angular speed omega" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="longitudinal_slip" valueReference="37" description="ISO longitudinal slip (r omega - v)/max(|v|, low_speed_threshold): 0 rolling freely, -1 locked; the ABS's braking slip is its negative" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="longitudinal_tire_force" valueReference="38" description="Longitudinal tire force Fx from slip, forward positive (braking negative); 0 at rest, where static friction holds" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_load" valueReference="39" description="Vertical load on the tire, wheel_load_share m g cos(grade)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rolling_resistance_force" valueReference="40" description="Rolling-resistance force F_rr, negative when rolling forward; acts as the moment r F_rr on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="aerodynamic_drag" valueReference="41" description="Aerodynamic drag force, positive against the direction of travel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="longitudinal_acceleration" valueReference="42" description="Vehicle acceleration v', forward positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="deceleration" valueReference="43" description="Vehicle deceleration -v', positive when braking" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <ScalarVariable name="applied_brake_torque" valueReference="44" description="Brake torque actually applied: brake_gain times the applied pressure plus brake_torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="applied_brake_pressure" valueReference="45" description="Brake pressure after hydraulics and ABS" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_locked" valueReference="46" description="Wheel held at rest by its brake (discrete state)" causality="local" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_spin_direction" valueReference="47" description="Spin direction used for the brake torque in the current substep: 1, -1, or 0 before the first (discrete state)" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="distance" valueReference="48" description="Distance travelled since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="stopping_distance" valueReference="47" description="Distance travelled since the brake was applied; constant once the vehicle is at rest, 0 while not braking" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stopping_distance" valueReference="49" description="Distance travelled since the brake was applied; constant once the vehicle is at rest, 0 while not braking" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="stopping_time" valueReference="48" description="Time from the brake application until the vehicle came to rest (counting while it moves); 0 while not braking" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stopping_time" valueReference="50" description="Time from the brake application until the vehicle came to rest (counting while it moves); 0 while not braking" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle_stopped" valueReference="49" description="The vehicle is at rest: it came to rest and its brakes hold it, or it sits at exactly zero velocity" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="vehicle_stopped" valueReference="51" description="The vehicle is at rest: it came to rest and its brakes hold it, or it sits at exactly zero velocity" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="standstill" valueReference="50" description="Vehicle held at rest (discrete state; vehicle_stopped reports it)" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="standstill" valueReference="52" description="Vehicle held at rest (discrete state; vehicle_stopped reports it)" causality="local" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="51" description="Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver" valueReference="53" description="Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver_max_step" valueReference="52" description="Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver_max_step" valueReference="54" description="Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0005" min="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="solver_tolerance" valueReference="53" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver_tolerance" valueReference="55" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lagged_valve_signal" valueReference="54" description="Valve signal after the hydraulic lag brake_time_constant, q: tends to +1 while the valve builds pressure, to -1 while the ABS releases; the pressure changes at brake_pressure_rate times q" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="lagged_valve_signal" valueReference="56" description="Valve signal after the hydraulic lag brake_time_constant, q: tends to +1 while the valve builds pressure, to -1 while the ABS releases; the pressure changes at brake_pressure_rate times q" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="modulated_brake_pressure" valueReference="55" description="Brake pressure p integrated by the modulator, limited to [0, driver pressure] after every integration step; applied_brake_pressure reports it, never below 0" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa"/>
+    <ScalarVariable name="modulated_brake_pressure" valueReference="57" description="Brake pressure p integrated by the modulator, limited to [0, driver pressure] after every integration step; applied_brake_pressure reports it, never below 0" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(vehicle_speed)" valueReference="56" description="Vehicle speed v, forward positive" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="34"/>
+    <ScalarVariable name="der(vehicle_speed)" valueReference="58" description="Time derivative of vehicle_speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="36"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_speed)" valueReference="57" description="Wheel angular speed omega, positive rolling forward" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="35"/>
+    <ScalarVariable name="der(wheel_speed)" valueReference="59" description="Time derivative of wheel_speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="37"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lagged_valve_signal)" valueReference="58" description="Valve signal after the hydraulic lag brake_time_constant, q: tends to +1 while the valve builds pressure, to -1 while the ABS releases; the pressure changes at brake_pressure_rate times q" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1/s" derivative="55"/>
+    <ScalarVariable name="der(lagged_valve_signal)" valueReference="60" description="Time derivative of lagged_valve_signal" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="57"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modulated_brake_pressure)" valueReference="59" description="Brake pressure p integrated by the modulator, limited to [0, driver pressure] after every integration step; applied_brake_pressure reports it, never below 0" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="56"/>
+    <ScalarVariable name="der(modulated_brake_pressure)" valueReference="61" description="Time derivative of modulated_brake_pressure" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="58"/>
     </ScalarVariable>
-    <ScalarVariable name="der(distance)" valueReference="60" description="Distance travelled since the start (path length: it grows with the speed's magnitude)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="47"/>
+    <ScalarVariable name="der(distance)" valueReference="62" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="49"/>
     </ScalarVariable>
-    <ScalarVariable name="der(stopping_time)" valueReference="61" description="Time from the brake application while the vehicle moves; 0 while not braking" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1" derivative="49"/>
+    <ScalarVariable name="der(stopping_time)" valueReference="63" description="Time derivative of stopping_time" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1" derivative="51"/>
     </ScalarVariable>
-    <ScalarVariable name="der(stopping_distance)" valueReference="62" description="Distance travelled since the brake was applied; 0 while not braking" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="48"/>
+    <ScalarVariable name="der(stopping_distance)" valueReference="64" description="Time derivative of stopping_distance" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="50"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
       <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies="31 33"/>
-      <Unknown index="38" dependencies="31"/>
-      <Unknown index="39" dependencies="31"/>
-      <Unknown index="40" dependencies="32"/>
-      <Unknown index="41" dependencies="31 32 33"/>
-      <Unknown index="42" dependencies="31 32 33"/>
-      <Unknown index="43" dependencies="29"/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies="33 35"/>
+      <Unknown index="40" dependencies="33"/>
+      <Unknown index="41" dependencies="33"/>
+      <Unknown index="42" dependencies="34"/>
+      <Unknown index="43" dependencies="33 34 35"/>
+      <Unknown index="44" dependencies="33 34 35"/>
+      <Unknown index="45" dependencies="31"/>
+      <Unknown index="46" dependencies=""/>
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="24"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
+      <Unknown index="26"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
@@ -339,12 +343,12 @@
       <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
@@ -352,6 +356,8 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PitchPlane4Dof" guid="{f716d0c2-1676-06f2-4993-ef566aae651e}" description="Half car in the pitch plane, 4 DOF: body bounce and pitch, front and rear wheel masses on tire springs" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PitchPlane4Dof" guid="{9bc9b4ba-ac9f-4885-5f74-85b890b50fbe}" description="Half car in the pitch plane, 4 DOF: body bounce and pitch, front and rear wheel masses on tire springs" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PitchPlane4Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="PitchPlane4Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -262,28 +262,28 @@
     <ScalarVariable name="solver_tolerance" valueReference="58" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_displacement)" valueReference="59" description="Body vertical displacement at the centre of gravity from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_displacement)" valueReference="59" description="Time derivative of body_displacement" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="25"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pitch_angle)" valueReference="60" description="Body pitch angle from static equilibrium, positive nose down (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(pitch_angle)" valueReference="60" description="Time derivative of pitch_angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="28"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_displacement_front)" valueReference="61" description="Vertical displacement of the front wheel centre from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_displacement_front)" valueReference="61" description="Time derivative of wheel_displacement_front" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="33"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_displacement_rear)" valueReference="62" description="Vertical displacement of the rear wheel centre from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_displacement_rear)" valueReference="62" description="Time derivative of wheel_displacement_rear" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="41"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_velocity)" valueReference="63" description="Body vertical velocity at the centre of gravity, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_velocity)" valueReference="63" description="Time derivative of body_velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="26"/>
     </ScalarVariable>
-    <ScalarVariable name="der(pitch_rate)" valueReference="64" description="Body pitch rate, positive nose down" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(pitch_rate)" valueReference="64" description="Time derivative of pitch_rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="29"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_velocity_front)" valueReference="65" description="Vertical velocity of the front wheel centre, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_velocity_front)" valueReference="65" description="Time derivative of wheel_velocity_front" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="34"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_velocity_rear)" valueReference="66" description="Vertical velocity of the rear wheel centre, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_velocity_rear)" valueReference="66" description="Time derivative of wheel_velocity_rear" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="42"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Powertrain" guid="{552e9afe-0268-df32-4cc1-01263cdd2238}" description="Vehicle with engine map, torque converter, 4-speed automatic gearbox with shift schedule, final drive, road load and brake" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Powertrain" guid="{69e9613a-4235-a831-cb82-32f7a43aec89}" description="Vehicle with engine map, torque converter, 4-speed automatic gearbox with shift schedule, final drive, road load and brake" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Powertrain" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Powertrain" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -210,13 +210,13 @@
     <ScalarVariable name="solver_tolerance" valueReference="45" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(engine_speed)" valueReference="46" description="Engine (and impeller) speed, held between min_engine_speed and max_engine_speed" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(engine_speed)" valueReference="46" description="Time derivative of engine_speed" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="30"/>
     </ScalarVariable>
-    <ScalarVariable name="der(vehicle_speed)" valueReference="47" description="Vehicle speed v, forward positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(vehicle_speed)" valueReference="47" description="Time derivative of vehicle_speed" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="39"/>
     </ScalarVariable>
-    <ScalarVariable name="der(distance)" valueReference="48" description="Distance travelled since the start, the integral of the vehicle speed" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(distance)" valueReference="48" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="41"/>
     </ScalarVariable>
   </ModelVariables>

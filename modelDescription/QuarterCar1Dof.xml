@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar1Dof" guid="{e6ca4d01-b50d-e1eb-c539-2b57bbe35af2}" description="Quarter car, 1 DOF: body on suspension spring and damper over a rigid tire" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar1Dof" guid="{3b64f793-c57b-cbb3-1ab9-5bf0088a7792}" description="Quarter car, 1 DOF: body on suspension spring and damper over a rigid tire" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="QuarterCar1Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="QuarterCar1Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -132,10 +132,10 @@
     <ScalarVariable name="solver_tolerance" valueReference="20" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_displacement)" valueReference="21" description="Body vertical displacement from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_displacement)" valueReference="21" description="Time derivative of body_displacement" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_velocity)" valueReference="22" description="Body vertical velocity, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_velocity)" valueReference="22" description="Time derivative of body_velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="5"/>
     </ScalarVariable>
   </ModelVariables>

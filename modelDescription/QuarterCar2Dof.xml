@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar2Dof" guid="{9310b0cd-1a00-1041-15fb-b41745c0e18e}" description="Quarter car, 2 DOF: sprung and unsprung masses, suspension and tire springs and dampers" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar2Dof" guid="{3886a63d-dd5e-0eff-b51b-077559d1ba32}" description="Quarter car, 2 DOF: sprung and unsprung masses, suspension and tire springs and dampers" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="QuarterCar2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="QuarterCar2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -165,16 +165,16 @@
     <ScalarVariable name="solver_tolerance" valueReference="31" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_displacement)" valueReference="32" description="Body vertical displacement from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_displacement)" valueReference="32" description="Time derivative of body_displacement" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="4"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_velocity)" valueReference="33" description="Body vertical velocity, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_velocity)" valueReference="33" description="Time derivative of body_velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="5"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_displacement)" valueReference="34" description="Wheel vertical displacement from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_displacement)" valueReference="34" description="Time derivative of wheel_displacement" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="22"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_velocity)" valueReference="35" description="Wheel vertical velocity, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_velocity)" valueReference="35" description="Time derivative of wheel_velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="23"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RoadProfile" guid="{48b32bb2-1967-3d0d-c764-b5ac1cdadaf5}" description="Road height and rate under the four wheels of a car at a given speed: step, bump, sine, ISO 8608 random road, chassis twist" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RoadProfile" guid="{85c4af7d-d583-2fa1-68d9-d663d39d8e78}" description="Road height and rate under the four wheels of a car at a given speed: step, bump, sine, ISO 8608 random road, chassis twist" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RoadProfile" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RoadProfile" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -130,7 +130,7 @@
     <ScalarVariable name="solver_tolerance" valueReference="22" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(distance)" valueReference="23" description="Distance travelled by the front axle since the start time, the integral of vehicle_speed" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(distance)" valueReference="23" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="11"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RollPlane4Dof" guid="{b0425951-0b6e-8a11-a310-f09e317214d1}" description="Half car in the roll plane, 4 DOF: body bounce and roll, left and right wheel masses, anti-roll bar" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RollPlane4Dof" guid="{2c36ed68-f8a6-ac30-5edc-5e097f787569}" description="Half car in the roll plane, 4 DOF: body bounce and roll, left and right wheel masses, anti-roll bar" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RollPlane4Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RollPlane4Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -264,28 +264,28 @@
     <ScalarVariable name="solver_tolerance" valueReference="54" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_displacement)" valueReference="55" description="Body vertical displacement at the centre of gravity from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_displacement)" valueReference="55" description="Time derivative of body_displacement" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="21"/>
     </ScalarVariable>
-    <ScalarVariable name="der(roll_angle)" valueReference="56" description="Body roll angle from static equilibrium, positive lifting the left side (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(roll_angle)" valueReference="56" description="Time derivative of roll_angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="24"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_displacement_left)" valueReference="57" description="Vertical displacement of the left wheel centre from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_displacement_left)" valueReference="57" description="Time derivative of wheel_displacement_left" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="29"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_displacement_right)" valueReference="58" description="Vertical displacement of the right wheel centre from static equilibrium, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_displacement_right)" valueReference="58" description="Time derivative of wheel_displacement_right" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="37"/>
     </ScalarVariable>
-    <ScalarVariable name="der(body_velocity)" valueReference="59" description="Body vertical velocity at the centre of gravity, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(body_velocity)" valueReference="59" description="Time derivative of body_velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="22"/>
     </ScalarVariable>
-    <ScalarVariable name="der(roll_rate)" valueReference="60" description="Body roll rate, positive lifting the left side" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(roll_rate)" valueReference="60" description="Time derivative of roll_rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="25"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_velocity_left)" valueReference="61" description="Vertical velocity of the left wheel centre, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_velocity_left)" valueReference="61" description="Time derivative of wheel_velocity_left" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="30"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_velocity_right)" valueReference="62" description="Vertical velocity of the right wheel centre, up positive" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_velocity_right)" valueReference="62" description="Time derivative of wheel_velocity_right" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="38"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle7Dof" guid="{b977b7f0-db02-d62e-9d3d-0222310c8b4e}" description="Planar vehicle, 7 DOF (vx, vy, yaw rate, four wheel spins) with quasi-static load transfer" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="Vehicle7Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle7Dof" guid="{9d079a30-6a07-8587-ea2e-48f294186473}" description="Planar vehicle, 7 DOF (vx, vy, yaw rate, four wheel spins) with quasi-static load transfer" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+  <ModelExchange modelIdentifier="Vehicle7Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Vehicle7Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -408,43 +408,43 @@
     <ScalarVariable name="solver_tolerance" valueReference="102" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(longitudinal_speed)" valueReference="103" description="Longitudinal velocity v_x of the CG in body axes, forward positive (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(longitudinal_speed)" valueReference="103" description="Time derivative of longitudinal_speed" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="85"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lateral_velocity)" valueReference="104" description="Lateral velocity v_y of the vehicle reference point in body axes, left positive (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(lateral_velocity)" valueReference="104" description="Time derivative of lateral_velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="86"/>
     </ScalarVariable>
-    <ScalarVariable name="der(yaw_rate)" valueReference="105" description="Yaw rate r about the vertical axis, left positive (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(yaw_rate)" valueReference="105" description="Time derivative of yaw_rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="88"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_speed_fl)" valueReference="106" description="Front left wheel angular speed, positive rolling forward" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_speed_fl)" valueReference="106" description="Time derivative of wheel_speed_fl" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="37"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_speed_fr)" valueReference="107" description="Front right wheel angular speed, positive rolling forward" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_speed_fr)" valueReference="107" description="Time derivative of wheel_speed_fr" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="49"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_speed_rl)" valueReference="108" description="Rear left wheel angular speed, positive rolling forward" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_speed_rl)" valueReference="108" description="Time derivative of wheel_speed_rl" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="61"/>
     </ScalarVariable>
-    <ScalarVariable name="der(wheel_speed_rr)" valueReference="109" description="Rear right wheel angular speed, positive rolling forward" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(wheel_speed_rr)" valueReference="109" description="Time derivative of wheel_speed_rr" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="73"/>
     </ScalarVariable>
-    <ScalarVariable name="der(position_x)" valueReference="110" description="Earth-fixed X position of the vehicle reference point (CG) from its start, along the initial heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(position_x)" valueReference="110" description="Time derivative of position_x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="82"/>
     </ScalarVariable>
-    <ScalarVariable name="der(position_y)" valueReference="111" description="Earth-fixed Y position of the vehicle reference point (CG) from its start, to the left of the initial heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(position_y)" valueReference="111" description="Time derivative of position_y" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="83"/>
     </ScalarVariable>
-    <ScalarVariable name="der(yaw_angle)" valueReference="112" description="Yaw angle from the earth-fixed X axis to the vehicle x axis, left positive (not wrapped)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(yaw_angle)" valueReference="112" description="Time derivative of yaw_angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="84"/>
     </ScalarVariable>
-    <ScalarVariable name="der(distance)" valueReference="113" description="Distance travelled since the start (path length: it grows with the speed's magnitude)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(distance)" valueReference="113" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="96"/>
     </ScalarVariable>
-    <ScalarVariable name="der(stopping_time)" valueReference="114" description="Time from the brake application while the vehicle moves; 0 while not braking" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(stopping_time)" valueReference="114" description="Time derivative of stopping_time" causality="local" variability="continuous" initial="calculated">
       <Real unit="1" derivative="98"/>
     </ScalarVariable>
-    <ScalarVariable name="der(stopping_distance)" valueReference="115" description="Distance travelled since the brake was applied; 0 while not braking" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(stopping_distance)" valueReference="115" description="Time derivative of stopping_distance" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="97"/>
     </ScalarVariable>
   </ModelVariables>

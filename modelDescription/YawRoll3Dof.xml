@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="YawRoll3Dof" guid="{7104fa40-a6fe-48a1-194d-8d19f15dfda9}" description="3DOF yaw-roll handling model: lateral velocity, yaw rate and sprung-mass roll, lateral load transfer per axle, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="YawRoll3Dof" guid="{ca8d8687-c05f-895e-6cae-fa9702a672d1}" description="3DOF yaw-roll handling model: lateral velocity, yaw rate and sprung-mass roll, lateral load transfer per axle, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="YawRoll3Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="YawRoll3Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -353,25 +353,25 @@
     <ScalarVariable name="solver_tolerance" valueReference="75" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(lateral_velocity)" valueReference="76" description="Lateral velocity v_y of the vehicle reference point in body axes, left positive (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(lateral_velocity)" valueReference="76" description="Time derivative of lateral_velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="21"/>
     </ScalarVariable>
-    <ScalarVariable name="der(yaw_rate)" valueReference="77" description="Yaw rate r about the vertical axis, left positive (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(yaw_rate)" valueReference="77" description="Time derivative of yaw_rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="20"/>
     </ScalarVariable>
-    <ScalarVariable name="der(roll_angle)" valueReference="78" description="Roll angle of the sprung mass about the roll axis, positive lifting the left side (ISO 8855)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(roll_angle)" valueReference="78" description="Time derivative of roll_angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="68"/>
     </ScalarVariable>
-    <ScalarVariable name="der(roll_rate)" valueReference="79" description="Roll rate of the sprung mass, positive lifting the left side" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(roll_rate)" valueReference="79" description="Time derivative of roll_rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="69"/>
     </ScalarVariable>
-    <ScalarVariable name="der(position_x)" valueReference="80" description="Earth-fixed X position of the vehicle reference point (CG) from its start, along the initial heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(position_x)" valueReference="80" description="Time derivative of position_x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="46"/>
     </ScalarVariable>
-    <ScalarVariable name="der(position_y)" valueReference="81" description="Earth-fixed Y position of the vehicle reference point (CG) from its start, to the left of the initial heading" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(position_y)" valueReference="81" description="Time derivative of position_y" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="47"/>
     </ScalarVariable>
-    <ScalarVariable name="der(yaw_angle)" valueReference="82" description="Yaw angle from the earth-fixed X axis to the vehicle x axis, left positive (not wrapped)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(yaw_angle)" valueReference="82" description="Time derivative of yaw_angle" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="48"/>
     </ScalarVariable>
   </ModelVariables>

@@ -37,6 +37,10 @@ if [ ${#targets[@]} -gt 0 ]; then
   export PATH
 fi
 
+# The cross builds skip cross-crate LTO: it doubles their CPU time (40 darwin and 20 win64 links)
+# and CI's time budget cannot hold it; linux64, the benchmarked platform, keeps the release profile.
+cross_profile=(env CARGO_PROFILE_RELEASE_LTO=false)
+
 timings=()
 timed() { # timed LABEL COMMAND...: runs the command and remembers how long it took
   local label="$1" start=$SECONDS
@@ -51,7 +55,7 @@ lib_dirs=(--lib-dir linux64=target/release)
 build_win64() {
   # One parallel build; each FMU crate's build script (fmu/build.rs) gives the linker
   # scripts/fmi2-exports.def as the DLL's export list.
-  cargo zigbuild --release --workspace --lib --locked --target x86_64-pc-windows-gnu
+  "${cross_profile[@]}" cargo zigbuild --release --workspace --lib --locked --target x86_64-pc-windows-gnu
 }
 if wanted win64; then
   echo "== win64: cargo zigbuild --release --target x86_64-pc-windows-gnu"
@@ -65,7 +69,7 @@ build_darwin64() {
   local flags=(-C linker-flavor=ld64.lld -C link-arg=-dead_strip_dylibs -C rpath)
   SDKROOT="$SDKROOT" CARGO_ENCODED_RUSTFLAGS="$(IFS=$'\x1f'; echo "${flags[*]}")" \
     CARGO_TARGET_X86_64_APPLE_DARWIN_LINKER=rust-lld CARGO_TARGET_AARCH64_APPLE_DARWIN_LINKER=rust-lld \
-    cargo build --release --workspace --lib --locked --target x86_64-apple-darwin --target aarch64-apple-darwin
+    "${cross_profile[@]}" cargo build --release --workspace --lib --locked --target x86_64-apple-darwin --target aarch64-apple-darwin
   "$PYTHON" scripts/darwin.py universal target/universal-apple-darwin/release \
     target/x86_64-apple-darwin/release target/aarch64-apple-darwin/release
 }

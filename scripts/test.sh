@@ -21,6 +21,8 @@ echo "== Python tests (fmpy against dist/*.fmu, independent scipy references, bi
 
 echo "== win64 under wine"
 if command -v wine > /dev/null 2>&1; then
+  # The profile of the win64 FMU build (scripts/build.sh), so that its vdfmu library is reused.
+  export CARGO_PROFILE_RELEASE_LTO=false
   windows=target/x86_64-pc-windows-gnu/release
   cargo zigbuild --release --locked --target x86_64-pc-windows-gnu -p vdfmu --bin vdfmu
   cargo-zigbuild test --release --locked --target x86_64-pc-windows-gnu -p vdfmu --test fmi_api --no-run
@@ -33,6 +35,7 @@ if command -v wine > /dev/null 2>&1; then
   CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER=wine \
     cargo-zigbuild test --release --locked --target x86_64-pc-windows-gnu -p vdfmu --test fmi_api
   echo "-- win64 against linux64: every output, FMU state moved between platforms, resource URIs"
+  unset CARGO_PROFILE_RELEASE_LTO
   cargo test --release --locked -p vdfmu --test win64_wine -- --ignored --nocapture
 elif [ -n "${CI:-}" ] && [ "${CI:-}" != false ]; then
   echo "test.sh: wine is not installed, and CI never skips the win64 tests (.ci/run installs wine64)" >&2

@@ -229,6 +229,8 @@ enum TypeElement {
         min: Option<String>,
         #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
         max: Option<String>,
+        #[serde(rename = "@nominal", skip_serializing_if = "Option::is_none")]
+        nominal: Option<String>,
         #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
         derivative: Option<usize>,
     },
@@ -335,6 +337,7 @@ fn type_element(var: &VariableSpec) -> TypeElement {
             start: with_start.then(|| real_text(*start)),
             min: var.range.min.map(real_text),
             max: var.range.max.map(real_text),
+            nominal: var.nominal.map(real_text),
             derivative: var.derivative_of.map(|vr| vr + 1),
         },
         Value::Integer(start) => TypeElement::Integer { start: with_start.then_some(*start) },
@@ -435,11 +438,13 @@ fn xml(interface: &Interface, guid: &str) -> String {
         license: "MIT",
         generation_tool: format!("vdfmu {}", env!("CARGO_PKG_VERSION")),
         naming: "flat",
-        event_indicators: 0,
+        event_indicators: interface.event_indicators as u32,
         model_exchange: ModelExchange {
             model_identifier: interface.identifier,
             needs_execution_tool: false,
-            completed_integrator_step_not_needed: true,
+            // With event indicators, fmi2CompletedIntegratorStep tells the importer of a crossing it
+            // has not located itself (an importer without root finding).
+            completed_integrator_step_not_needed: interface.event_indicators == 0,
             once_per_process: false,
             no_memory_callbacks: true,
             get_set_state: true,

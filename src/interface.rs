@@ -25,6 +25,8 @@ pub struct Interface {
     pub resources: &'static [(&'static str, &'static [u8])],
     /// Number of continuous states.
     pub states: usize,
+    /// Number of event indicators (`Model::EVENT_INDICATORS`).
+    pub event_indicators: usize,
     /// In value-reference order: the value reference of `variables[i]` is `i`.
     pub variables: Vec<VariableSpec>,
 }

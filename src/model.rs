@@ -37,6 +37,8 @@ pub trait Model: Default + Clone + Send + 'static {
     /// lock, shift requests, standstill) and not only at the breakpoints. In Model Exchange the ticks
     /// are then time events, so both interfaces take the same discrete decisions.
     const DISCRETE_ON_CLOCK: bool = false;
+    /// Number of event indicators `event_indicators` writes.
+    const EVENT_INDICATORS: usize = 0;
     /// Default of the `solver_max_step` parameter [s].
     const MAX_STEP: f64 = 1e-3;
     const EXPERIMENT: Experiment;
@@ -76,14 +78,30 @@ pub trait Model: Default + Clone + Send + 'static {
         None
     }
 
+    /// The event indicators z at time `t` [s] and state `x`, with inputs held: crossing functions of
+    /// the thresholds the model switches on (a wheel spinning down to zero, the brake pressure reaching
+    /// its limit, standstill). Whenever the sign (-, 0 or +) of one of them changes, the discrete logic
+    /// runs at that instant: Co-Simulation locates the crossing inside its substep by bisection to the
+    /// clock resolution, Model Exchange exposes z to the importer's root finder, and both then call
+    /// `discrete_update`. So every decision `discrete_update` takes outside the breakpoints must
+    /// change the sign of an indicator when its condition changes; the indicators may jump when the
+    /// discrete state changes, and with inputs.
+    fn event_indicators(&self, _t: f64, _x: &[f64], _z: &mut [f64]) {}
+
     /// dx/dt at time `t` [s], with inputs held at their current values.
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]);
 
     /// Computes every output, calculated parameter and local from the state.
     fn outputs(&mut self, t: f64, x: &[f64]);
 
-    /// Discrete logic at an instant: every breakpoint, and every tick of the substep clock if
-    /// `DISCRETE_ON_CLOCK` (gear shift, valve, publishing a controller's commands). In Co-Simulation
+    /// After every accepted integration step (each Co-Simulation substep, each Model Exchange
+    /// fmi2CompletedIntegratorStep): memory that only speeds up later evaluations, such as an
+    /// iteration's warm start. Never a discrete decision: those belong in `discrete_update`.
+    fn completed_step(&mut self, _t: f64, _x: &[f64]) {}
+
+    /// Discrete logic at an instant: every breakpoint, every sign change of an event indicator, and
+    /// every tick of the substep clock if `DISCRETE_ON_CLOCK` (gear shift, valve, publishing a
+    /// controller's commands). It may run more than once at an instant and must then decide the same. In Co-Simulation
     /// it runs at the end of the substep that reaches the instant, so outputs there show its result.
     fn discrete_update(&mut self, _t: f64, _x: &mut [f64]) {}
 
@@ -94,7 +112,7 @@ pub trait Model: Default + Clone + Send + 'static {
 }
 
 /// A continuous state `x[i]` as a variable, with its derivative `der(name)`, for Model Exchange.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StateVariable {
     /// Name of the state variable. A Real output or local of this name must equal `x[i]` after
     /// `outputs`; if the table has none, the framework adds a local that reads `x[i]`.
@@ -105,22 +123,34 @@ pub struct StateVariable {
     /// Unit of the derivative (unit per second, as named in units.rs).
     pub derivative_unit: &'static str,
     pub description: &'static str,
+    /// Description of the derivative variable: "Time derivative of `name`".
+    pub derivative_description: &'static str,
+    /// Typical magnitude [unit], for the importer's error control (fmi2GetNominalsOfContinuousStates
+    /// and the `nominal` attribute): 1 for the SI quantities of order one, more for a pressure in Pa.
+    pub nominal: f64,
 }
 
-/// A [`StateVariable`] named `$name`, with its derivative named `der($name)`.
+/// A [`StateVariable`] named `$name`, with its derivative named `der($name)`, of nominal
+/// magnitude 1 unless given.
 ///
 /// ```ignore
 /// vdfmu::state_variable!("body_displacement", "m", "m/s", "Body displacement from static equilibrium, up positive")
+/// vdfmu::state_variable!("modulated_brake_pressure", "Pa", "Pa/s", "Brake pressure", nominal = 1e6)
 /// ```
 #[macro_export]
 macro_rules! state_variable {
     ($name:literal, $unit:literal, $derivative_unit:literal, $description:literal) => {
+        $crate::state_variable!($name, $unit, $derivative_unit, $description, nominal = 1.0)
+    };
+    ($name:literal, $unit:literal, $derivative_unit:literal, $description:literal, nominal = $nominal:expr) => {
         $crate::model::StateVariable {
             name: $name,
             unit: $unit,
             derivative_name: concat!("der(", $name, ")"),
             derivative_unit: $derivative_unit,
             description: $description,
+            derivative_description: concat!("Time derivative of ", $name),
+            nominal: $nominal,
         }
     };
 }
@@ -210,6 +240,8 @@ pub struct VariableSpec {
     pub dependencies: Vec<&'static str>,
     /// For the derivative of a continuous state: the value reference of the state variable.
     pub derivative_of: Option<usize>,
+    /// Typical magnitude of a continuous state, if not 1 (the XML's `nominal`).
+    pub nominal: Option<f64>,
 }
 
 impl VariableSpec {
@@ -330,6 +362,7 @@ impl<D: 'static> Variable<D> {
             range: Range::default(),
             dependencies: Vec::new(),
             derivative_of: None,
+            nominal: None,
         };
         Variable { spec, access: T::access(Box::new(field)) }
     }
@@ -389,6 +422,12 @@ impl<D: 'static> Variable<D> {
     /// The unit a tool should show by default (one of the unit's display units).
     pub fn display(mut self, display_unit: &'static str) -> Self {
         self.spec.display_unit = Some(display_unit);
+        self
+    }
+
+    /// A Real that changes only in the discrete logic (a discrete state).
+    pub fn discrete(mut self) -> Self {
+        self.spec.variability = Variability::Discrete;
         self
     }
 

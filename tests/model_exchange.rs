@@ -122,12 +122,15 @@ fn event_iteration(slave: &Slave) -> Option<f64> {
 struct Trace {
     /// The states after every step.
     states: Vec<f64>,
-    /// The time events the run stopped at.
+    /// The time events the run stopped at, and the ends of steps after which an event indicator
+    /// had changed sign (fmi2CompletedIntegratorStep asked for event mode).
     events: Vec<f64>,
 }
 
 /// A minimal ME master: forward Euler from `t0` to `t_end` on the grid k * h, steps ending exactly
-/// at each time event the FMU announces, event iteration there. Starts and ends in event mode.
+/// at each time event the FMU announces, event iteration there and wherever
+/// fmi2CompletedIntegratorStep asks for it (a master without root finding: a state event is
+/// handled at the end of the step in which its indicator changed sign). Starts and ends in event mode.
 fn euler(slave: &Slave, t0: f64, t_end: f64, h: f64) -> Trace {
     let n = slave.fmu.states.len();
     let (mut x, mut dx) = (vec![0.0; n], vec![0.0; n]);
@@ -159,8 +162,8 @@ fn euler(slave: &Slave, t0: f64, t_end: f64, h: f64) -> Trace {
         ok(slave, "fmi2SetContinuousStates", set_states(slave, &x));
         let (status, enter, terminate) = completed_integrator_step(slave);
         ok(slave, "fmi2CompletedIntegratorStep", status);
-        assert_eq!((enter, terminate), (FMI2_FALSE, FMI2_FALSE), "no step events, no termination");
-        if at_event {
+        assert_eq!(terminate, FMI2_FALSE, "no termination");
+        if at_event || enter != FMI2_FALSE {
             trace.events.push(t);
             ok(slave, "fmi2EnterEventMode", enter_event_mode(slave));
             next_event = event_iteration(slave);
@@ -531,7 +534,7 @@ fn arguments_are_checked() {
     // QuarterCar2Dof has no event indicators: only ni = 0 is valid.
     ok(&slave, "ni = 0", get_event_indicators(&slave, &mut []));
     assert_eq!(get_event_indicators(&slave, &mut [0.0]), FMI2_ERROR);
-    assert!(logged(&slave, &["ni = 1", "no event indicators"]));
+    assert!(logged(&slave, &["ni = 1", "has 0 event indicators"]));
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         assert_eq!(set_states(&slave, &[0.0, bad, 0.0, 0.0]), FMI2_ERROR);
         assert!(logged(&slave, &["body_velocity", "not finite"]));
@@ -798,10 +801,11 @@ fn union_of_clocks(periods: &[f64], extra: &[f64], end: f64) -> Vec<f64> {
     instants
 }
 
-/// Longitudinal2Dof acts on the substep clock (k * solver_max_step: wheel lock, standstill) and on
-/// the ABS sample clock (k * abs_sample_time), and the built-in brake starts at test_brake_start.
+/// Longitudinal2Dof's time events are the ABS sample clock (k * abs_sample_time) and the start of the
+/// built-in brake (test_brake_start), not the substep clock: wheel lock and standstill are state
+/// events.
 #[test]
-fn next_event_time_is_the_abs_and_substep_clock() {
+fn next_event_time_is_the_abs_clock() {
     let fmu = open("Longitudinal2Dof");
     let params = [fmu.vr("solver_max_step"), fmu.vr("abs_sample_time"), fmu.vr("test_brake_start")];
     for abs in [true, false] {
@@ -812,7 +816,7 @@ fn next_event_time_is_the_abs_and_substep_clock() {
         // SAFETY: live instance.
         ok(&slave, "abs_enabled", unsafe { (fmu.api.fmi2SetBoolean)(slave.c, vr.as_ptr(), 1, &on) });
         slave.initialize(0.0, None).unwrap();
-        let periods: &[f64] = if abs { &[0.002, 0.003] } else { &[0.002] };
+        let periods: &[f64] = if abs { &[0.003] } else { &[] };
         let expected = union_of_clocks(periods, &[0.0045], 0.03);
         let events = announced_events(&slave, expected.len());
         assert_instants(&events, &expected, &format!("Longitudinal2Dof, ABS {abs}"));
@@ -854,4 +858,124 @@ fn outputs_before_an_event_are_the_left_limit() {
     assert_eq!(in_lane(&slave), FMI2_FALSE, "after the cut-out event");
     ok(&slave, "enter CT", enter_continuous_time_mode(&slave));
     assert_eq!(in_lane(&slave), FMI2_FALSE, "right limit after the event");
+}
+
+/// Longitudinal2Dof's full brake without ABS, from the parameters alone: the valve builds from t = 0
+/// (u = +1), so the lag is q(t) = 1 - exp(-t/T_B) and the pressure p(t) = R (t - T_B (1 - exp(-t/T_B)))
+/// until it reaches the driver's pressure P at the instant returned (Newton's method on p(t) = P).
+/// Parameters: the model's defaults (brake_time_constant, brake_pressure_rate, test_brake_pressure
+/// from the FMU's start values, test_brake_start = 0).
+struct FullBrake {
+    time_constant: f64,
+    rate: f64,
+    full: f64,
+}
+
+impl FullBrake {
+    /// From an initialized instance with the default parameters.
+    fn of(slave: &mut Slave) -> FullBrake {
+        let mut start = |name: &str| slave.real(name).unwrap();
+        assert_eq!(start("test_brake_start"), 0.0);
+        FullBrake {
+            time_constant: start("brake_time_constant"),
+            rate: start("brake_pressure_rate"),
+            full: start("test_brake_pressure"),
+        }
+    }
+
+    fn lag(&self, t: f64) -> f64 {
+        1.0 - (-t / self.time_constant).exp()
+    }
+
+    fn pressure(&self, t: f64) -> f64 {
+        self.rate * (t - self.time_constant * self.lag(t))
+    }
+
+    /// The instant the pressure reaches `full`.
+    fn crossing(&self) -> f64 {
+        let mut t = self.full / self.rate + self.time_constant;
+        for _ in 0..50 {
+            t -= (self.pressure(t) - self.full) / (self.rate * self.lag(t));
+        }
+        t
+    }
+}
+
+fn abs_off(slave: &Slave) {
+    let vr = [slave.fmu.vr("abs_enabled")];
+    ok(slave, "abs_enabled", unsafe { (slave.api().fmi2SetBoolean)(slave.c, vr.as_ptr(), 1, &FMI2_FALSE) });
+}
+
+/// The event indicators of Longitudinal2Dof (0 pressure limit, 1 wheel, 2 standstill, 3 brake
+/// applied) change sign where the thresholds lie: the pressure at the closed-form crossing instant
+/// of the full brake, the wheel where its spin passes zero, the standstill where the speeds fall
+/// below the stop speed (low_speed_threshold / 100) with the brake able to hold the vehicle.
+#[test]
+fn event_indicators_change_sign_at_the_thresholds() {
+    let fmu = open("Longitudinal2Dof");
+    let mut slave = instantiated(&fmu);
+    abs_off(&slave);
+    slave.initialize(0.0, None).unwrap();
+    let brake = FullBrake::of(&mut slave);
+    let crossing = brake.crossing();
+    assert!((0.05..0.08).contains(&crossing), "{crossing}");
+    let stop_speed = slave.real("low_speed_threshold").unwrap() / 100.0;
+    event_iteration(&slave);
+    ok(&slave, "enter CT", enter_continuous_time_mode(&slave));
+    let (v0, omega0) = (20.0, 20.0 / 0.381);
+    let indicators = |t: f64, speed: f64, omega: f64| {
+        ok(&slave, "set t", set_time(&slave, t));
+        let x = [speed, omega, brake.lag(t), brake.pressure(t), 0.0, 0.0, 0.0];
+        ok(&slave, "set x", set_states(&slave, &x));
+        let mut z = [0.0; 4];
+        ok(&slave, "fmi2GetEventIndicators", get_event_indicators(&slave, &mut z));
+        z
+    };
+    let before = indicators(crossing - 1e-7, v0, omega0);
+    let after = indicators(crossing + 1e-7, v0, omega0);
+    assert!(before[0] > 0.0 && after[0] < 0.0, "pressure limit: {before:?} -> {after:?}");
+    assert!(before[1] > 0.0 && indicators(0.07, v0, -0.1)[1] < 0.0, "the wheel spins through zero");
+    assert!(before[2] > 0.0, "moving: {before:?}");
+    assert!(indicators(0.07, 0.5 * stop_speed, 0.0)[2] < 0.0, "slow, and the brake holds");
+    assert!(indicators(0.07, 2.0 * stop_speed, 0.0)[2] > 0.0, "still too fast");
+    assert!(before[3] > 0.0, "braking");
+    let mut wrong = [0.0; 3];
+    assert_eq!(get_event_indicators(&slave, &mut wrong), FMI2_ERROR, "ni must be 4");
+}
+
+/// Co-Simulation locates the same crossing inside its integration step: just before the closed-form
+/// instant the pressure still follows p(t) below P, just after it is held at P exactly, and the
+/// state event is logged within 1e-9 s of the instant (dopri5 at 1e-12, whose error in p is far
+/// below the 0.2 Pa that p changes in 1e-9 s here).
+#[test]
+fn cosimulation_locates_the_pressure_limit_to_the_closed_form_instant() {
+    let fmu = open("Longitudinal2Dof");
+    let brake = FullBrake::of(&mut in_event_mode(&fmu));
+    let crossing = brake.crossing();
+    let run_to = |end: f64| {
+        let mut slave = fmu.instantiate("cs", true).unwrap();
+        abs_off(&slave);
+        set_integer(&slave, "solver", 2);
+        slave.set_real(&[fmu.vr("solver_tolerance")], &[1e-12]).unwrap();
+        slave.initialize(0.0, None).unwrap();
+        slave.do_step(0.0, end).unwrap();
+        (slave.real("applied_brake_pressure").unwrap(), slave.logs())
+    };
+    let (below, _) = run_to(crossing - 1e-9);
+    assert!(below < brake.full, "{below} must be below {}", brake.full);
+    assert!(
+        (below - brake.pressure(crossing - 1e-9)).abs() < 0.02,
+        "{below} vs {}",
+        brake.pressure(crossing - 1e-9)
+    );
+    let (held, logs) = run_to(crossing + 1e-9);
+    assert_eq!(held, brake.full);
+    let instants: Vec<f64> = logs
+        .iter()
+        .filter_map(|r| r.message.strip_prefix("state event at t = ")?.strip_suffix(" s")?.parse().ok())
+        .collect();
+    assert!(
+        instants.iter().any(|t| (t - crossing).abs() <= 1e-9),
+        "no state event within 1e-9 s of {crossing}: {instants:?}"
+    );
 }

@@ -611,8 +611,7 @@ pub unsafe fn completed_integrator_step<M: Model>(
     call::<M>(c, "fmi2CompletedIntegratorStep", |inst| {
         let enter = enter_event_mode.as_mut().ok_or("enterEventMode pointer is NULL")?;
         let terminate = terminate_simulation.as_mut().ok_or("terminateSimulation pointer is NULL")?;
-        inst.completed_integrator_step()?;
-        (*enter, *terminate) = (FMI2_FALSE, FMI2_FALSE);
+        (*enter, *terminate) = (boolean(inst.completed_integrator_step()?), FMI2_FALSE);
         Ok(FMI2_OK)
     })
 }

@@ -3,7 +3,7 @@
 use super::Snapshot;
 use crate::description;
 use crate::interface::Interface;
-use crate::model::{Access, Model, Variable};
+use crate::model::{Access, Model, StateVariable, Variable};
 use std::sync::{Arc, Mutex};
 
 /// Everything the FMI layer needs about model `M`, built once per process.
@@ -21,7 +21,8 @@ impl<M: Model> ModelInfo<M> {
         let mut variables: Vec<Variable<Snapshot<M>>> =
             M::variables().into_iter().map(|v| v.lift(Snapshot::model_mut)).collect();
         variables.extend(Snapshot::<M>::framework_variables());
-        variables.extend(state_variables::<M>(&variables));
+        let states = state_variables::<M>(&mut variables);
+        variables.extend(states);
         let (specs, access) = variables.into_iter().map(|v| (v.spec, v.access)).unzip();
         let interface = Interface {
             identifier: M::IDENTIFIER,
@@ -31,6 +32,7 @@ impl<M: Model> ModelInfo<M> {
             experiment: M::EXPERIMENT,
             resources: M::RESOURCES,
             states: M::STATES,
+            event_indicators: M::EVENT_INDICATORS,
             variables: specs,
         };
         let (guid, model_description) = description::generate(&interface);
@@ -102,27 +104,32 @@ fn real_slots<M: Model>(info: &ModelInfo<M>) -> Vec<RealSlot> {
 }
 
 /// The variables Model Exchange needs beyond the table: a local for each state the table does not
-/// already hold under the state's name, then the derivative `der(name)` of every state.
-fn state_variables<M: Model>(table: &[Variable<Snapshot<M>>]) -> Vec<Variable<Snapshot<M>>> {
+/// already hold under the state's name, then the derivative `der(name)` of every state. Each state
+/// variable gets the state's nominal.
+fn state_variables<M: Model>(table: &mut [Variable<Snapshot<M>>]) -> Vec<Variable<Snapshot<M>>> {
     let mut added = Vec::new();
     let mut references = Vec::new();
+    let nominal = |state: &StateVariable| (state.nominal != 1.0).then_some(state.nominal);
     for (i, state) in M::STATE_VARIABLES.iter().enumerate() {
         match table.iter().position(|v| v.spec.name == state.name) {
-            Some(vr) => references.push(vr),
+            Some(vr) => {
+                table[vr].spec.nominal = nominal(state);
+                references.push(vr);
+            }
             None => {
                 references.push(table.len() + added.len());
-                added.push(
-                    Variable::local(state.name, move |s: &mut Snapshot<M>| &mut s.x[i])
-                        .unit(state.unit)
-                        .describe(state.description),
-                );
+                let mut variable = Variable::local(state.name, move |s: &mut Snapshot<M>| &mut s.x[i])
+                    .unit(state.unit)
+                    .describe(state.description);
+                variable.spec.nominal = nominal(state);
+                added.push(variable);
             }
         }
     }
     for (i, (state, vr)) in M::STATE_VARIABLES.iter().zip(references).enumerate() {
         let mut derivative = Variable::local(state.derivative_name, move |s: &mut Snapshot<M>| &mut s.dx[i])
             .unit(state.derivative_unit)
-            .describe(state.description);
+            .describe(state.derivative_description);
         derivative.spec.derivative_of = Some(vr);
         added.push(derivative);
     }

@@ -217,10 +217,15 @@ pub struct Instance<M: Model> {
     breakpoints: Cell<Option<BreakpointMemo>>,
     /// `data.dx` holds the derivatives at the current state.
     derivatives_valid: bool,
-    rk4: Rk4,
-    dopri5: Dopri5,
+    pub(super) rk4: Rk4,
+    pub(super) dopri5: Dopri5,
     pub(super) x_before_substep: Vec<f64>,
-    x_trial: Vec<f64>,
+    pub(super) x_trial: Vec<f64>,
+    /// The event indicators at the last accepted step or event: the reference for the next sign
+    /// change (`events.rs`).
+    pub(super) indicators: Vec<f64>,
+    /// The event indicators at the point being checked.
+    pub(super) indicators_now: Vec<f64>,
     /// Keeps the strings returned by fmi2GetString alive until the next call.
     returned_strings: Vec<CString>,
 }
@@ -228,6 +233,11 @@ pub struct Instance<M: Model> {
 /// The most substeps (ticks of solver_max_step plus model breakpoints) one fmi2DoStep may take: a
 /// longer step is refused, so every call returns within a bound the user can compute.
 pub const MAX_SUBSTEPS_PER_STEP: f64 = 1e6;
+
+/// The most state events located inside one substep. Beyond it (an indicator that chatters, as
+/// non-physical parameters can make it) the substep runs to its end and the discrete logic runs
+/// there, so that a step costs at most this many bisections per substep.
+pub const MAX_STATE_EVENTS_PER_SUBSTEP: usize = 8;
 
 /// Floor of solver_max_step [s].
 pub const MIN_SOLVER_STEP: f64 = 1e-6;
@@ -257,6 +267,8 @@ impl<M: Model> Instance<M> {
             dopri5: Dopri5::new(M::STATES),
             x_before_substep: vec![0.0; M::STATES],
             x_trial: vec![0.0; M::STATES],
+            indicators: vec![0.0; M::EVENT_INDICATORS],
+            indicators_now: vec![0.0; M::EVENT_INDICATORS],
             returned_strings: Vec::new(),
         }
     }
@@ -288,6 +300,13 @@ impl<M: Model> Instance<M> {
 
     pub(super) fn event(&self, message: &str) {
         self.logger.log(Category::Events, message);
+    }
+
+    /// An event message built only if the Events category is logged (the hot path must not allocate).
+    pub(super) fn event_with(&self, message: impl FnOnce() -> String) {
+        if self.logger.is_enabled(Category::Events) {
+            self.event(&message());
+        }
     }
 
     /// Rejects the call unless the instance is in one of `allowed`.
@@ -351,6 +370,7 @@ impl<M: Model> Instance<M> {
             Kind::ModelExchange => Phase::EventMode,
         };
         self.data.discrete_time = self.data.time;
+        self.remember_indicators(self.data.time.next_up());
         self.refresh()?;
         self.event("initialization done");
         Ok(())
@@ -374,7 +394,7 @@ impl<M: Model> Instance<M> {
 
     /// Recomputes outputs after anything they depend on changed. Outputs are the values just after
     /// the communication point: at a kink of a built-in signal, its right limit.
-    fn refresh(&mut self) -> Outcome {
+    pub(super) fn refresh(&mut self) -> Outcome {
         if self.outputs_valid {
             return Ok(());
         }
@@ -614,6 +634,7 @@ impl<M: Model> Instance<M> {
             _ => (self.snap(current + h), StepResult::Complete),
         };
         self.check_step_bounds(start, end, h)?;
+        self.input_event(start);
         if self.is_breakpoint(start) {
             self.data.model.sample_inputs(start);
             self.data_changed();
@@ -691,14 +712,17 @@ impl<M: Model> Instance<M> {
     }
 
     /// Integrates from `start` to `end` in substeps that end at every tick of the substep clock, every
-    /// model breakpoint and at `end`; the model's discrete logic runs at the breakpoints, and at the
-    /// ticks if it acts on the clock (`Model::DISCRETE_ON_CLOCK`).
+    /// model breakpoint, every sign change of an event indicator and at `end`; the model's discrete
+    /// logic runs at the breakpoints and sign changes, and at the ticks if it acts on the clock
+    /// (`Model::DISCRETE_ON_CLOCK`).
     /// Models without continuous states skip the ticks and only visit their breakpoints.
     fn integrate(&mut self, start: f64, end: f64) -> Outcome {
         self.data_changed();
         let clock = self.substep_clock();
         let mut t = start;
         let mut visited = 0.0;
+        // State events located in the substep that ends at `substep_end`.
+        let (mut substep_end, mut located) = (f64::NAN, 0);
         while t < end {
             let tick = if M::STATES > 0 { clock.next_after(t) } else { f64::INFINITY };
             let breakpoint = self.next_breakpoint(t);
@@ -716,40 +740,68 @@ impl<M: Model> Instance<M> {
                     format!("more than {MAX_SUBSTEPS_PER_STEP:e} substeps and breakpoints in one fmi2DoStep"),
                 );
             }
-            if M::STATES > 0 {
-                self.integrate_substep(t, next)?;
+            if next != substep_end {
+                (substep_end, located) = (next, 0);
             }
-            if discrete {
+            let locate = located < MAX_STATE_EVENTS_PER_SUBSTEP;
+            let crossing = if M::STATES > 0 { self.integrate_substep(t, next, locate)? } else { None };
+            if M::STATES > 0 {
+                self.data.model.completed_step(crossing.unwrap_or(next), &self.data.x);
+            }
+            if let Some(at) = crossing.filter(|&at| !clock::same_instant(at, next)) {
+                located += 1;
+                if located == MAX_STATE_EVENTS_PER_SUBSTEP {
+                    self.logger.log(
+                        Category::Warning,
+                        &format!(
+                            "{located} state events between {t} s and {next} s (chattering): the discrete logic runs at {next} s for the rest of this substep"
+                        ),
+                    );
+                }
+                self.state_event(at);
+                t = at;
+                continue;
+            }
+            // A crossing within the resolution of `next` is `next` (the state differs by < 1e-12 s).
+            if discrete || crossing.is_some() {
                 self.data.model.discrete_update(next, &mut self.data.x);
                 self.data.discrete_time = next;
                 if next < end && clock::same_instant(next, breakpoint) {
                     self.data.model.sample_inputs(next);
                 }
                 self.data_changed();
+                if M::EVENT_INDICATORS > 0 {
+                    self.remember_indicators(next.next_up());
+                }
             }
             t = next;
         }
         Ok(())
     }
 
-    /// One substep (no longer than solver_max_step, without a breakpoint inside) with the chosen method.
-    fn integrate_substep(&mut self, start: f64, end: f64) -> Outcome {
+    /// One substep (no longer than solver_max_step, without a breakpoint inside) with the chosen
+    /// method; it ends early at the first sign change of an event indicator, whose time it returns.
+    /// With `locate` false a sign change is not located: the substep ends at `end` as a crossing.
+    fn integrate_substep(&mut self, start: f64, end: f64, locate: bool) -> Outcome<Option<f64>> {
         match self.data.solver {
             Method::Rk4 => {
                 self.x_before_substep.copy_from_slice(&self.data.x);
                 let model = &self.data.model;
                 self.rk4.step(|t, x, dx| model.derivatives(t, x, dx), start, end - start, &mut self.data.x);
-                self.check_finite(start, end)
+                self.check_finite(start, end)?;
+                Ok(self.locate_crossing(start, end, locate))
             }
-            Method::Dopri5 => self.dopri5_substep(start, end),
+            Method::Dopri5 => self.dopri5_substep(start, end, locate),
         }
     }
 
     /// Error-controlled Dormand–Prince trials over one substep, starting with the whole substep, so
-    /// that the result depends only on the FMU state.
-    fn dopri5_substep(&mut self, start: f64, end: f64) -> Outcome {
+    /// that the result depends only on the FMU state; each accepted trial is checked for a crossing.
+    fn dopri5_substep(&mut self, start: f64, end: f64, locate: bool) -> Outcome<Option<f64>> {
         let mut t = start;
         let mut dt = end - start;
+        // A sign change seen but not located: handled at the substep's end.
+        let mut unlocated = false;
         while t < end {
             let last = dt >= end - t;
             let t_next = if last { end } else { t + dt };
@@ -767,14 +819,29 @@ impl<M: Model> Instance<M> {
                 self.x_before_substep.copy_from_slice(&self.data.x);
                 self.data.x.copy_from_slice(&self.x_trial);
                 self.check_finite(t, t_next)?;
+                match self.locate_crossing(t, t_next, locate) {
+                    Some(crossing) if locate => return Ok(Some(crossing)),
+                    Some(_) => unlocated = true,
+                    None => {}
+                }
                 t = t_next;
             } else if tried <= 1e-12 * t.abs().max(1.0) {
                 return self
-                    .fail_at(t, format!("dopri5 step size fell to {tried:e} s (non-finite or too stiff)"));
+                    .fail_at(t, format!("dopri5 step size fell to {tried:e} s (non-finite or too stiff)"))
+                    .map(|()| None);
             }
             dt = (tried * step_factor(error)).min(end - start);
         }
-        Ok(())
+        Ok(unlocated.then_some(end))
+    }
+
+    /// The discrete logic at a sign change of an event indicator at `t`, inside a substep.
+    fn state_event(&mut self, t: f64) {
+        self.data.model.discrete_update(t, &mut self.data.x);
+        self.data.discrete_time = t;
+        self.data_changed();
+        self.remember_indicators(t.next_up());
+        self.event_with(|| format!("state event at t = {t} s"));
     }
 
     /// After a substep from `t` to `t_next`: a non-finite state is an error (the state before the
@@ -840,6 +907,9 @@ impl<M: Model> Instance<M> {
         }
         self.data.clone_from(snapshot);
         self.data_changed();
+        if M::EVENT_INDICATORS > 0 {
+            self.remember_indicators(self.data.time.next_up());
+        }
         Ok(())
     }
 }

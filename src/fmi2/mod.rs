@@ -1,6 +1,7 @@
 //! The FMI 2.0 C API (Co-Simulation and Model Exchange), written once for every model.
 
 pub mod api;
+mod events;
 pub mod info;
 pub mod instance;
 pub mod logger;

@@ -1,10 +1,11 @@
 //! The Model Exchange mode of an instance: the master integrates the continuous states, the FMU
 //! takes its discrete decisions in event mode.
 //!
-//! Discrete logic runs at the same instants as in Co-Simulation, by the same rule: at every model
+//! Discrete logic runs at the same instants as in Co-Simulation, by the same rules: at every model
 //! breakpoint (kinks of built-in signals, sample instants, the end of a shift delay) and, for models
-//! whose logic acts on the substep clock, at every tick k * solver_max_step. Both are time events
-//! (`nextEventTime`); no model switches on an unsampled threshold, so there are no event indicators.
+//! whose logic acts on the substep clock, at every tick k * solver_max_step, both time events
+//! (`nextEventTime`); and wherever an event indicator changes sign (a state event, `events.rs`),
+//! which the importer locates with fmi2GetEventIndicators.
 
 use super::instance::{Instance, Kind, Outcome, Phase, READABLE};
 use crate::clock;
@@ -53,13 +54,15 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Runs the discrete logic if the current time is one of its instants (once per instant), and
-    /// reports the next time event.
+    /// Runs the discrete logic if the current time is one of its instants (once per instant) or an
+    /// event indicator changed sign since the last event or completed integrator step, and reports
+    /// the next time event.
     pub fn new_discrete_states(&mut self) -> Outcome<EventInfo> {
         self.require_model_exchange(&[Phase::EventMode])?;
         let t = self.snap(self.data.time);
         let mut changed = false;
-        if self.is_discrete_instant(t) && !clock::same_instant(t, self.data.discrete_time) {
+        let time_event = self.is_discrete_instant(t) && !clock::same_instant(t, self.data.discrete_time);
+        if time_event || self.indicators_crossed(t.next_up()) {
             self.x_before_substep.copy_from_slice(&self.data.x);
             let at_breakpoint = self.is_breakpoint(t);
             self.data.model.discrete_update(t, &mut self.data.x);
@@ -70,9 +73,10 @@ impl<M: Model> Instance<M> {
             changed = self.data.x != self.x_before_substep;
             self.data_changed();
             if changed {
-                self.event(&format!("discrete event at t = {t} s changed the continuous states"));
+                self.event_with(|| format!("discrete event at t = {t} s changed the continuous states"));
             }
         }
+        self.remember_indicators(t.next_up());
         Ok(EventInfo {
             values_of_continuous_states_changed: changed,
             next_event_time: self.next_event_time(t),
@@ -145,26 +149,50 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Nominal magnitudes of the states: 1 (they are SI quantities of order one, or zero at rest).
+    /// Nominal magnitudes of the states (`StateVariable::nominal`), constant.
     pub fn get_nominals(&mut self, nominals: &mut [f64]) -> Outcome {
         self.require_model_exchange(NOMINALS_READABLE)?;
         Self::check_state_count(nominals.len())?;
-        nominals.fill(1.0);
+        for (nominal, state) in nominals.iter_mut().zip(M::STATE_VARIABLES) {
+            *nominal = state.nominal;
+        }
         Ok(())
     }
 
-    /// No model has event indicators: the only valid request is for none.
+    /// The event indicators at the current time and state; a non-finite one is refused.
     pub fn get_event_indicators(&mut self, indicators: &mut [f64]) -> Outcome {
         self.require_model_exchange(READABLE)?;
-        if indicators.is_empty() {
-            Ok(())
-        } else {
-            Err(format!("ni = {}, but {} has no event indicators", indicators.len(), M::IDENTIFIER))
+        if indicators.len() != M::EVENT_INDICATORS {
+            return Err(format!(
+                "ni = {}, but {} has {} event indicators",
+                indicators.len(),
+                M::IDENTIFIER,
+                M::EVENT_INDICATORS
+            ));
         }
+        self.refresh()?;
+        self.evaluate_indicators(self.evaluation_time());
+        if let Some(i) = self.indicators_now.iter().position(|z| !z.is_finite()) {
+            return Err(format!(
+                "event indicator {i} is {} at t = {} s",
+                self.indicators_now[i], self.data.time
+            ));
+        }
+        indicators.copy_from_slice(&self.indicators_now);
+        Ok(())
     }
 
-    /// Nothing happens at the end of an integrator step: every discrete change is a time event.
-    pub fn completed_integrator_step(&mut self) -> Outcome {
-        self.require_model_exchange(&[Phase::ContinuousTimeMode])
+    /// Whether an event indicator changed sign during the step just completed, which the importer
+    /// did not locate (an importer without root finding): it must then enter event mode, where the
+    /// change is handled. Otherwise the indicators now are the reference for the next step.
+    pub fn completed_integrator_step(&mut self) -> Outcome<bool> {
+        self.require_model_exchange(&[Phase::ContinuousTimeMode])?;
+        self.data.model.completed_step(self.data.time, &self.data.x);
+        self.data_changed();
+        if self.indicators_crossed(self.evaluation_time()) {
+            return Ok(true);
+        }
+        std::mem::swap(&mut self.indicators, &mut self.indicators_now);
+        Ok(false)
     }
 }

@@ -22,9 +22,10 @@ models with discrete logic (issue 11).
 
 2. ME vs CS for the event models: the ME run (CVode at 1e-10, fmpy's event handling) and the CS
    run with dopri5 at 1e-10 take their discrete decisions at the same instants (the sampled
-   clocks, the substep ticks), so they must agree to what the two tolerances allow; and every
-   instant at which a discrete output changes in ME must lie within 1e-9 s of one of those clock
-   instants, computed here from the clock-period parameters.
+   clocks, the substep ticks, the state events both locate), so they must agree to what the two
+   tolerances allow; and every instant at which a clocked discrete output changes in ME must lie
+   within 1e-9 s of one of those clock instants, computed here from the clock-period parameters.
+   The instants of state events are checked against scipy's own event location (full brake).
 """
 
 import numpy as np
@@ -126,15 +127,16 @@ def test_model_exchange_matches_the_scipy_reference(request, case):
 def test_model_exchange_full_brake_without_abs_matches_scipy():
     """Longitudinal2Dof's full brake with ABS off (the case of test_longitudinal.py) in ME vs the
     scipy transcription (reference.longitudinal.Quarter: valve lag, pressure ramp to PBmax, wheel
-    lock at omega = 0, sliding to rest). The wheel lock and the stop are taken at a tick of the
-    0.5 ms substep clock in both interfaces, which changes nothing else (the CS test's argument).
-    The CS test allows 1e-3 m/s, 5e-3 m and 1e-7 of PBmax for RK4's error at the kinks of the
-    mu-slip table. CVode has no such error, but the master restarts it at each of the ~7800 ticks
-    up to the stop (time events), and each restart costs up to its local error, rtol |x| =
-    1e-10 * 52 m for the stopping distance: ~4e-5 m in all. The pressure reaches PBmax at a state
-    threshold inside a CVode step (no event indicator), where the rate switches to 0; CVode's error
-    control bounds the overshoot to a few rtol of PBmax. Tolerances: 1e-5 m/s, 2e-4 m and 1e-8
-    of PBmax (measured 2.2e-6 m/s, 5.9e-5 m, 5.1e-9)."""
+    lock at omega = 0, sliding to rest, each switch an event that solve_ivp locates on its own).
+    In the FMU the pressure limit, the wheel lock and the stop are state events (event indicators)
+    that CVode's root finder locates. The CS test allows 1e-3 m/s, 5e-3 m and 1e-7 of PBmax for
+    RK4's error at the kinks of the mu-slip table; CVode has no such error, but both integrators
+    step across those kinks (no events there). Tolerances: 1e-5 m/s, 1e-5 m and 1e-9 of PBmax
+    (measured 3.0e-6 m/s, 5e-6 m, 1e-10). Event instants, each located to ~1e-12 s on both sides:
+    the pressure limit depends on the hydraulics alone (q, p in closed form): 1e-9 s (measured
+    1.4e-11 s); the wheel lock comes after 0.3 s of wheel dynamics across the table's kinks: 1e-8 s
+    (measured 2.1e-9 s); the stop moves with the speed's error over 3.9 s, 3e-6 m/s at a
+    deceleration of ~8 m/s^2: 1e-6 s (measured 2.9e-7 s)."""
     p = {**lref.QUARTER, "brake_pressure_rate": 2e8}
     result = fh.simulate(fh.fmu_of("Longitudinal2Dof"), start_values={**p, "abs_enabled": False},
                          stop_time=5.0, output_interval=1e-3, fmi_type="ModelExchange", solver="CVode",
@@ -146,13 +148,26 @@ def test_model_exchange_full_brake_without_abs_matches_scipy():
     v0, radius = p["initial_speed"], p["wheel_radius"]
     _, expected, log = quarter.simulate([v0, v0 / radius, 0.0, 0.0, 0.0], 5.0, times)
     assert [phase for _, phase in log][-2:] == ["locked", "rest"], log
+    first = lambda condition: float(np.asarray(result["time"], dtype=float)[np.argmax(condition)])  # noqa: E731
+    in_me = {
+        "locked": first(np.asarray(result["wheel_speed"]) == 0.0),
+        "full": first(np.asarray(result["applied_brake_pressure"]) == p["test_brake_pressure"]),
+        "rest": first(np.asarray(result["vehicle_stopped"]).astype(bool)),
+    }
+    # The log's entries: the pressure reaches PBmax (logged with the phase it leaves unchanged,
+    # "rolling"), the wheel locks ("locked"), the vehicle stops ("rest").
+    assert [phase for _, phase in log] == ["rolling", "locked", "rest"], log
+    in_scipy = {"full": log[0][0], "locked": log[1][0], "rest": log[2][0]}
     deviations = {
         "vehicle_speed": (float(np.max(np.abs(col("vehicle_speed") - expected[0]))), 1e-5, "m/s"),
-        "stopping_distance": (abs(col("stopping_distance")[-1] - expected[2][-1]), 2e-4, "m, at the end"),
+        "stopping_distance": (abs(col("stopping_distance")[-1] - expected[2][-1]), 1e-5, "m, at the end"),
         "applied_brake_pressure / PBmax": (
             float(np.max(np.abs(col("applied_brake_pressure") - expected[4]))) / p["test_brake_pressure"],
-            1e-8, "relative"),
+            1e-9, "relative"),
     }
+    for event, tol in {"full": 1e-9, "locked": 1e-8, "rest": 1e-6}.items():
+        t = in_scipy[event]
+        deviations[f"instant of {event!r}"] = (abs(in_me[event] - t), tol, f"s (scipy {t!r} s)")
     failures = fh.report("test_model_exchange_full_brake_without_abs_matches_scipy", deviations)
     assert not failures, "\n".join(failures)
 
@@ -166,12 +181,15 @@ DOPRI5 = {"solver": 2, "solver_tolerance": 1e-10}
 #: model: (stop time [s] (None: the default experiment's), CS start values (the solver), tolerance
 #: of the output agreement relative to each output's range). The reasons are in the test docstring.
 EVENT_MODELS = {
-    "Longitudinal2Dof": (None, {}, 1e-2),
+    "Longitudinal2Dof": (None, DOPRI5, 1e-4),
     "Powertrain": (None, DOPRI5, 1e-5),
     "AccController": (None, DOPRI5, 1e-12),
     "AccVehicle": (45.0, DOPRI5, 1e-4),
-    "Vehicle7Dof": (None, DOPRI5, 1e-4),
+    "Vehicle7Dof": (None, DOPRI5, 1e-6),
 }
+
+#: Discrete outputs that change at state events (an event indicator's sign change), not on a clock.
+STATE_EVENT_OUTPUTS = {"Longitudinal2Dof": {"vehicle_stopped"}, "Vehicle7Dof": {"vehicle_stopped"}}
 
 #: Parameters that are periods (or rates) of a clock on which a model takes discrete decisions.
 CLOCK_PERIODS = {"solver_max_step": lambda v: v, "abs_sample_time": lambda v: v,
@@ -208,17 +226,18 @@ def test_model_exchange_agrees_with_cosimulation_across_events(request, name):
     * Output tolerances: AccController has no continuous state, so both interfaces compute the
       same samples: 1e-12. Powertrain: both integrators at 1e-10 on smooth dynamics between the
       events; 1e-5 of the range covers CVode's interpolation to the output points and the shift
-      transients (measured 2.5e-6). AccVehicle and Vehicle7Dof: the tire slip (r omega - v) /
-      max(|v|, v_low) amplifies state differences by 1/v_low in the last hundredths of a second
-      before standstill, where the dynamics are stiff (measured 1.5e-5 and 5e-5 of the range,
-      elsewhere below 1e-6): 1e-4.
-    * Longitudinal2Dof: its brake-pressure rate switches between R q and 0 where the pressure
-      reaches 0 or the driver's command, a state threshold that is not on a clock and has no event
-      indicator. dopri5 cannot pass that jump of R q ~ 2e8 Pa/s at a tight tolerance (its step size
-      falls below 1e-12 s at t = 0.17 s for every solver_tolerance <= 1e-7), so CS runs with the
-      default RK4 at 0.5 ms, whose error at a switch inside a substep is first order: up to R h =
-      1e5 Pa, 1e-2 of the 10 MPa pressure range. Tolerance 1e-2 (measured 1e-3 in the pressure,
-      7.5e-3 in the tire force just before standstill, where the slip amplifies it)."""
+      transients (measured 2.5e-6). AccVehicle: the tire slip (r omega - v) / max(|v|, v_low)
+      amplifies state differences by 1/v_low in the last hundredths of a second before
+      standstill, where the dynamics are stiff (measured 1.5e-5 of the range, elsewhere below
+      1e-6): 1e-4. Vehicle7Dof: 1e-6 (measured 1.1e-7; 5e-5 when its wheel lock and standstill
+      were taken on the substep clock).
+    * Longitudinal2Dof and Vehicle7Dof: the pressure limits, wheel lock and release and the
+      standstill are state events, located by CVode's root finder in ME and by bisection inside
+      the dopri5 step in CS; their vehicle_stopped changes at a state event, not on a clock. Their
+      other discrete decisions (the ABS valve) are on a clock. Longitudinal2Dof: 1e-4 (measured
+      3.2e-5, the tire force just before standstill, where the slip amplifies the difference).
+      Before the limits were events, dopri5 could not pass the pressure rate's jump at all and
+      the RK4 run differed by 7.5e-3."""
     stop, cs_values, tol = EVENT_MODELS[name]
     fmu = fh.fmu_of(name)
     md = fh.model_description(fmu)
@@ -246,7 +265,7 @@ def test_model_exchange_agrees_with_cosimulation_across_events(request, name):
             if me["time"][i - 1] != t:
                 wrong.append(f"{n} changed between {me['time'][i - 1]} and {t} s, not at an event")
             off = min(abs(t - round(t / p) * p) for p in periods.values())
-            if off > 1e-9:
+            if off > 1e-9 and n not in STATE_EVENT_OUTPUTS.get(name, ()):
                 wrong.append(f"{n} changed at {t!r} s, {off:.1e} s off every clock {periods}")
         me_values = list(np.asarray(me[n], dtype=float)[np.r_[0, rows]])
         cs_rows = changes(cs, n)

@@ -13,8 +13,10 @@
 //!
 //! Here the valve is a sampled controller: u is decided from the slip at the instants k·T_s of a fixed
 //! sample clock (the model ends its integration substeps there), so the valve timing does not depend on
-//! the master's communication step. The pressure limits are applied after every substep; a driver
-//! command below the pressure lowers it at once.
+//! the master's communication step. The integrator's limits are a discrete state: the pressure is held
+//! at 0 or at the driver's pressure from the instant it reaches one (a state event located by the
+//! integrator, `limit_indicator`) until the valve signal turns back; a driver command below the
+//! pressure lowers it at once.
 
 use crate::clock::Clock;
 use crate::model::{Lens, StateVariable, Variable};
@@ -40,13 +42,18 @@ pub struct AbsBrake {
     pub releasing: bool,
     /// ABS regulating in this brake application (discrete state, output).
     pub active: bool,
+    /// The pressure integrator held at a limit (discrete state): 1 at the driver's pressure, -1 at 0,
+    /// 0 free.
+    pub limit: i32,
+    /// The driver's pressure at which it is held at the upper limit [Pa] (discrete state).
+    pub held_command: f64,
 }
 
 impl AbsBrake {
     /// The hydraulics states [q, p]. Neither is an output: applied_brake_pressure is p limited to >= 0.
     pub const STATES: [StateVariable; 2] = [
         crate::state_variable!("lagged_valve_signal", "1", "1/s", "Valve signal after the hydraulic lag brake_time_constant, q: tends to +1 while the valve builds pressure, to -1 while the ABS releases; the pressure changes at brake_pressure_rate times q"),
-        crate::state_variable!("modulated_brake_pressure", "Pa", "Pa/s", "Brake pressure p integrated by the modulator, limited to [0, driver pressure] after every integration step; applied_brake_pressure reports it, never below 0"),
+        crate::state_variable!("modulated_brake_pressure", "Pa", "Pa/s", "Brake pressure p integrated by the modulator, limited to [0, driver pressure] after every integration step; applied_brake_pressure reports it, never below 0", nominal = 1e6),
     ];
 
     /// Valve signal u: +1 build, −1 release.
@@ -58,13 +65,38 @@ impl AbsBrake {
         }
     }
 
-    /// d/dt of (valve lag q [1], pressure p [Pa]) with driver pressure `commanded` [Pa]: the
-    /// integrator stops at its limits 0 and `commanded`.
-    pub fn rates(&self, lag: f64, pressure: f64, commanded: f64) -> (f64, f64) {
+    /// d/dt of (valve lag q [1], pressure p [Pa]): the integrator stands still while held at a limit.
+    pub fn rates(&self, lag: f64) -> (f64, f64) {
         let lag_rate = (self.valve() - lag) / self.time_constant;
-        let rate = self.pressure_rate * lag;
-        let at_limit = (pressure >= commanded && rate > 0.0) || (pressure <= 0.0 && rate < 0.0);
-        (lag_rate, if at_limit { 0.0 } else { rate })
+        (lag_rate, if self.limit == 0 { self.pressure_rate * lag } else { 0.0 })
+    }
+
+    /// Event indicator of the limits at valve lag `lag` [1], pressure `pressure` and driver pressure
+    /// `commanded` [Pa]: while free it reaches 0 with the pressure at 0 or at `commanded`; while held
+    /// at a limit it is the lag in the direction that holds it there, which turns negative when the
+    /// valve signal turns back, and -1 once the driver's pressure differs from the one it is held at.
+    /// (Never identically zero while held: root finders ignore an indicator that sits at zero.)
+    pub fn limit_indicator(&self, lag: f64, pressure: f64, commanded: f64) -> f64 {
+        match self.limit {
+            0 => (commanded - pressure).min(pressure),
+            1 if commanded == self.held_command => lag,
+            1 => -1.0,
+            _ => -lag,
+        }
+    }
+
+    /// Keeps the pressure within 0 and `commanded` [Pa] and holds it at the limit it has reached
+    /// while the valve lag `lag` [1] drives it further.
+    fn hold_at_limits(&mut self, lag: f64, pressure: &mut f64, commanded: f64) {
+        *pressure = pressure.min(commanded).max(0.0);
+        self.held_command = commanded;
+        self.limit = if *pressure >= commanded && lag > 0.0 {
+            1
+        } else if *pressure <= 0.0 && lag < 0.0 {
+            -1
+        } else {
+            0
+        };
     }
 
     /// Brake torque [N m] of pressure `pressure` [Pa].
@@ -86,12 +118,19 @@ impl AbsBrake {
         self.clock().is_tick(t)
     }
 
-    /// After a substep ending at `t` [s]: at a sample instant the valve follows the braking slip
+    /// The discrete logic at `t` [s]: at a sample instant the valve follows the braking slip
     /// `braking_slip` [1] at vehicle speed `speed` [m/s] (0 at rest) while the driver brakes with
-    /// `commanded` [Pa]. Keeps the pressure within its limits 0 and `commanded` (a lower driver command
-    /// lowers it at once).
-    pub fn update(&mut self, t: f64, braking_slip: f64, speed: f64, commanded: f64, pressure: &mut f64) {
-        *pressure = pressure.min(commanded).max(0.0);
+    /// `commanded` [Pa]; the pressure is kept within its limits (`hold_at_limits`) at valve lag `lag`.
+    pub fn update(
+        &mut self,
+        t: f64,
+        braking_slip: f64,
+        speed: f64,
+        commanded: f64,
+        lag: f64,
+        pressure: &mut f64,
+    ) {
+        self.hold_at_limits(lag, pressure, commanded);
         let regulating = self.enabled && commanded > 0.0 && speed >= self.minimum_speed;
         if !regulating {
             self.releasing = false;
@@ -139,6 +178,13 @@ impl AbsBrake {
                 .describe("Brake torque per brake pressure K_f (piston area times effective disc radius times pad friction)"),
             Variable::local("abs_releasing", |b: &mut AbsBrake| &mut b.releasing)
                 .describe("ABS valve in release position since the last sample (discrete state)"),
+            Variable::local("brake_pressure_limit", |b: &mut AbsBrake| &mut b.limit)
+                .describe("Brake pressure held at a limit (discrete state): 1 at the driver's pressure, -1 at 0, 0 free"),
+            Variable::local("brake_pressure_held_command", |b: &mut AbsBrake| &mut b.held_command)
+                .discrete()
+                .unit("Pa")
+                .display("bar")
+                .describe("Driver's pressure at the last update of the pressure limits (discrete state): the pressure is held at it while brake_pressure_limit = 1"),
             Variable::output("abs_active", |b: &mut AbsBrake| &mut b.active)
                 .describe("ABS regulating: it has released pressure in this brake application and the vehicle is faster than abs_minimum_speed"),
         ];
@@ -220,18 +266,31 @@ mod tests {
         }
     }
 
-    /// The pressure integrator stops at the driver's command and at zero; the lag follows the valve.
+    /// The pressure integrator is held at the driver's command and at zero from the event at which it
+    /// reaches one until the valve turns back; the lag follows the valve.
     #[test]
     fn pressure_is_limited() {
-        let brake = abs();
-        assert_eq!(brake.rates(0.5, 1e6, 2e6), (50.0, 5e7));
-        assert_eq!(brake.rates(0.5, 2e6, 2e6).1, 0.0);
-        assert_eq!(brake.rates(-0.5, 2e6, 2e6).1, -5e7);
-        assert_eq!(brake.rates(-0.5, 0.0, 2e6).1, 0.0);
         let mut brake = abs();
+        assert_eq!(brake.rates(0.5), (50.0, 5e7));
+        assert!(brake.limit_indicator(0.5, 1e6, 2e6) > 0.0);
+        assert_eq!(brake.limit_indicator(0.5, 2e6, 2e6), 0.0);
+        let mut p = 2e6;
+        brake.update(0.0005, 0.0, 10.0, 2e6, 0.5, &mut p);
+        assert_eq!((brake.limit, brake.rates(0.5).1), (1, 0.0));
+        assert_eq!(brake.limit_indicator(0.5, p, 2e6), 0.5);
+        assert!(brake.limit_indicator(-0.1, p, 2e6) < 0.0, "the valve turns back");
+        assert!(brake.limit_indicator(0.5, p, 3e6) < 0.0, "the driver brakes harder");
+        assert!(brake.limit_indicator(0.5, p, 1e6) < 0.0, "the driver brakes less");
+        brake.update(0.0006, 0.0, 10.0, 2e6, -0.1, &mut p);
+        assert_eq!((brake.limit, brake.rates(-0.1).1), (0, -1e7));
+        let mut p = 0.0;
+        brake.update(0.0007, 0.0, 10.0, 2e6, -0.5, &mut p);
+        assert_eq!((brake.limit, brake.rates(-0.5).1), (-1, 0.0));
+        assert_eq!(brake.limit_indicator(-0.5, p, 2e6), 0.5);
+        assert!(brake.limit_indicator(0.1, p, 2e6) < 0.0, "the valve builds again");
         let mut p = 3e6;
-        brake.update(0.0005, 0.0, 10.0, 2e6, &mut p);
-        assert_eq!(p, 2e6);
+        brake.update(0.0008, 0.0, 10.0, 2e6, -0.5, &mut p);
+        assert_eq!((p, brake.limit), (2e6, 0), "a lower command lowers the pressure at once");
     }
 
     /// Samples every T_s on an absolute clock; the valve releases above the target slip.
@@ -242,14 +301,14 @@ mod tests {
         assert!((brake.next_sample(0.0015).unwrap() - 2e-3).abs() < 1e-15);
         assert!((brake.next_sample(3e-3 - 1e-16).unwrap() - 4e-3).abs() < 1e-15);
         let mut p = 1.0;
-        brake.update(0.0005, 0.5, 10.0, 1e6, &mut p);
+        brake.update(0.0005, 0.5, 10.0, 1e6, 1.0, &mut p);
         assert!(!brake.releasing);
-        brake.update(0.002, 0.5, 10.0, 1e6, &mut p);
+        brake.update(0.002, 0.5, 10.0, 1e6, 1.0, &mut p);
         assert!(brake.releasing && brake.active);
-        brake.update(0.003, 0.5, 0.5, 1e6, &mut p);
+        brake.update(0.003, 0.5, 0.5, 1e6, 1.0, &mut p);
         assert!(!brake.releasing && !brake.active);
-        brake.update(0.004, 0.5, 10.0, 1e6, &mut p);
-        brake.update(0.0045, 0.0, 10.0, 0.0, &mut p);
+        brake.update(0.004, 0.5, 10.0, 1e6, 1.0, &mut p);
+        brake.update(0.0045, 0.0, 10.0, 0.0, 1.0, &mut p);
         assert!(!brake.releasing && !brake.active && p == 0.0);
     }
 }

@@ -102,7 +102,9 @@ struct Balance {
     brake: f64,
     /// Wheel torque except the brake [N m].
     free_torque: f64,
-    /// The brake and the tire can hold the vehicle at rest against drive torque, grade and wind.
+    /// How far the brake and the tire are from failing to hold the vehicle at rest against drive
+    /// torque, grade and wind [N m, N]: ≥ 0 exactly when they hold it.
+    hold_margin: f64,
     held_at_rest: bool,
 }
 
@@ -117,8 +119,8 @@ impl Longitudinal2Dof {
         let brake = self.abs.torque(x[PRESSURE]) + self.brake_torque;
         // At rest the tire must carry the wind and grade forces; the brake holds the wheel against them.
         let holding_force = self.aero.drag(0.0, self.head_wind) + grade;
-        let held_at_rest = holding_force.abs() <= self.tire.static_friction_force(load, self.friction_scale)
-            && (self.drive_torque - r * holding_force).abs() <= brake;
+        let hold_margin = (self.tire.static_friction_force(load, self.friction_scale) - holding_force.abs())
+            .min(brake - (self.drive_torque - r * holding_force).abs());
         Balance {
             load,
             slip,
@@ -130,7 +132,8 @@ impl Longitudinal2Dof {
             braking: commanded_pressure > 0.0 || self.brake_torque > 0.0,
             brake,
             free_torque: self.drive_torque - r * forces.longitudinal + r * forces.rolling_resistance,
-            held_at_rest,
+            hold_margin,
+            held_at_rest: hold_margin >= 0.0,
         }
     }
 
@@ -156,10 +159,13 @@ Low speed: below low_speed_threshold the slip divides by the threshold instead o
 
 Brakes: the applied brake torque is T_b = brake_gain p + brake_torque. The brake_torque input acts directly (a brake model outside this FMU); the driver's brake_pressure input (plus the built-in test brake) goes through the hydraulics and the ABS in the form of the MathWorks example: a valve signal u = +1 (build) or -1 (release) passes a first-order lag brake_time_constant and is integrated at brake_pressure_rate into the pressure p, limited to [0, driver pressure]. With abs_enabled the valve releases when the braking slip 1 - r omega/v exceeds abs_target_slip and builds below; it decides at the instants of a fixed sample clock (abs_sample_time), where the integration substeps end, so results do not depend on the communication step. Without ABS the valve always builds and the wheel locks under a full brake.
 
+Events: the pressure reaching 0 or the driver's pressure, the wheel spinning down to rest or breaking away, the vehicle coming to rest or starting, and the brake being applied or released are state events, the sign changes of four event indicators. Co-Simulation locates each inside its integration step to 1e-12 s; Model Exchange hands the indicators to the importer's root finder. The ABS valve decides on its sample clock (time events in Model Exchange).
+
 Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax) at test_brake_start, so the default experiment is the example's full brake from 88 ft/s with ABS; set abs_enabled = false to see the wheel lock and the longer stop, and test_brake = false when a driver or controller brakes. stopping_distance and stopping_time count from the brake application and stay constant once the vehicle is at rest; vehicle_stopped tells that it is.";
     const PARAMETER_SOURCE: &'static str = "MathWorks ABS example sldemo_absbrake, data file sldemo_absdata.m (reference sheet section 6.5; public copy github.com/heqiaoliu/Viral-Dark-Matter), converted from US units: v0 = 88 ft/s = 26.8224 m/s, Rr = 15/12 ft = 0.381 m, I = 5 slug ft^2 = 6.779 kg m^2, Kf = 1 lbf ft/psi = 1.966e-4 N m/Pa, PBmax = 1500 psi = 103.4 bar, TB = 0.01 s, the mu-slip table, desired slip 0.2. The example's wheel carries the weight W = m g/4 of its vehicle (m = 50 slug) but decelerates all of m; as a quarter vehicle (wheel_load_share = 1) this wheel carries and brakes m/4 = 12.5 slug = 182.4 kg. The example's own pressure rate is 100 psi/s (its Hydraulic Lag 100/(TB s + 1)), PBmax in 15 s, matched to its whole-vehicle mass on one wheel; the default brake_pressure_rate = 2000 bar/s (PBmax in 52 ms) is a full-brake build-up of a production brake, not from the example. The example's own configuration: scripts/scenarios/book_fig_10_25_abs.json. No aerodynamic drag or rolling resistance (the example has none); air density 1.225 kg/m^3 (ISA).";
     const STATES: usize = 7;
-    const DISCRETE_ON_CLOCK: bool = true;
+    /// Pressure limits, wheel lock and release, standstill, brake applied or released.
+    const EVENT_INDICATORS: usize = 4;
     const STATE_VARIABLES: &'static [StateVariable] =
         &join_states::<7>(&[&MOTION_STATES, &AbsBrake::STATES, &Standstill::TRIP_STATES]);
     const MAX_STEP: f64 = 5e-4;
@@ -310,6 +316,7 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
         x.fill(0.0);
         x[SPEED] = self.initial_speed;
         x[WHEEL_SPEED] = (1.0 - self.initial_wheel_slip) * self.initial_speed / self.wheel.radius;
+        self.wheel_brake.start(x[WHEEL_SPEED]);
     }
 
     fn next_breakpoint(&self, t: f64) -> Option<f64> {
@@ -331,8 +338,17 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
                 b.brake,
             );
         }
-        (dx[VALVE_LAG], dx[PRESSURE]) = self.abs.rates(x[VALVE_LAG], x[PRESSURE], b.commanded_pressure);
+        (dx[VALVE_LAG], dx[PRESSURE]) = self.abs.rates(x[VALVE_LAG]);
         dx[TRIP].copy_from_slice(&Standstill::trip_rates(b.braking, at_rest, x[SPEED]));
+    }
+
+    fn event_indicators(&self, t: f64, x: &[f64], z: &mut [f64]) {
+        let b = self.balance(t, x);
+        z[0] = self.abs.limit_indicator(x[VALVE_LAG], x[PRESSURE], b.commanded_pressure);
+        z[1] = self.wheel_brake.indicator(x[WHEEL_SPEED], || (b.free_torque, b.brake));
+        let speeds = [x[SPEED], x[WHEEL_SPEED] * self.wheel.radius];
+        z[2] = self.standstill.indicator(&speeds, self.tire.low_speed, b.hold_margin);
+        z[3] = if b.braking { 1.0 } else { -1.0 };
     }
 
     fn discrete_update(&mut self, t: f64, x: &mut [f64]) {
@@ -346,7 +362,14 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
             self.wheel_brake.lock(&mut x[WHEEL_SPEED]);
         }
         let slip = self.tire.longitudinal_slip(x[WHEEL_SPEED] * self.wheel.radius, x[SPEED]);
-        self.abs.update(t, braking_slip(slip), x[SPEED], b.commanded_pressure, &mut x[PRESSURE]);
+        self.abs.update(
+            t,
+            braking_slip(slip),
+            x[SPEED],
+            b.commanded_pressure,
+            x[VALVE_LAG],
+            &mut x[PRESSURE],
+        );
         Standstill::reset_stopping(b.braking, &mut x[TRIP]);
     }
 

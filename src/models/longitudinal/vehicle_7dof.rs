@@ -456,10 +456,29 @@ impl Vehicle7Dof {
 
     /// Every brake holds its wheel at rest against its drive torque (at rest the tires carry no force).
     fn held_at_rest(&self, t: f64) -> bool {
-        (0..4).all(|i| {
-            let (drive, brake) = self.torques(t, i);
-            drive.abs() <= brake
-        })
+        self.hold_margin(t) >= 0.0
+    }
+
+    /// The smallest margin by which a brake holds its wheel at rest, brake − |drive| [N m].
+    fn hold_margin(&self, t: f64) -> f64 {
+        (0..4)
+            .map(|i| {
+                let (drive, brake) = self.torques(t, i);
+                brake - drive.abs()
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The speeds [m/s] that must all fall below the stop speed for the vehicle to come to rest:
+    /// the body's, the yaw motion's at the farthest wheel, and each wheel's rolling speed.
+    fn standstill_speeds(&self, x: &[f64]) -> [f64; 6] {
+        let reach =
+            self.cg_to_front_axle.max(self.cg_to_rear_axle).hypot(self.front_track.max(self.rear_track));
+        let mut speeds = [x[VX].hypot(x[VY]), x[YAW_RATE] * reach, 0.0, 0.0, 0.0, 0.0];
+        for i in 0..4 {
+            speeds[2 + i] = x[WHEELS + i] * self.wheel.radius;
+        }
+        speeds
     }
 
     /// A brake is applied.
@@ -482,12 +501,13 @@ Body: m (vx' - vy r) = sum Fx_b - F_aero, m (vy' + vx r) = sum Fy_b, Iz r' = sum
 
 Loads: static m g l_r/(2L) per front wheel and m g l_f/(2L) per rear wheel, minus/plus m h a_x/(2L) front/rear (longitudinal transfer) and minus/plus m h a_y (l_other/L)/t_axle on the left/right wheels (lateral transfer, rigid body without roll centres), with a_x = vx' - vy r and a_y = vy' + vx r. Because the loads change the forces that cause the accelerations, each evaluation solves for consistent accelerations (Newton's method with secant estimates of each tire's force-load slope, to 1e-9 m/s^2), starting from the previous substep's values. A wheel that would get a negative load is lifted (load 0).
 
-Drive and brakes: drive_torque goes to the axles in the ratio drive_torque_front_share (CommonRoad's T_se) and through an open differential, half to each wheel of an axle; brake_torque is split by brake_torque_front_share (T_sb), half per wheel; the per-wheel inputs are added. Each brake is Coulomb friction that locks its wheel at rest while it can hold it. Low speed: the slips are regularised below low_speed_threshold; when the vehicle's speed, yaw motion and every wheel's rolling speed fall below 1/100 of that threshold (the creep speed that the zero-slip force offsets of a Magic Formula set leave is smaller) and every brake holds its wheel against its drive torque, the vehicle is at rest exactly and stays there until a drive torque exceeds its brake.
+Drive and brakes: drive_torque goes to the axles in the ratio drive_torque_front_share (CommonRoad's T_se) and through an open differential, half to each wheel of an axle; brake_torque is split by brake_torque_front_share (T_sb), half per wheel; the per-wheel inputs are added. Each brake is Coulomb friction that locks its wheel at rest while it can hold it. Low speed: the slips are regularised below low_speed_threshold; when the vehicle's speed, yaw motion and every wheel's rolling speed fall below 1/100 of that threshold (the creep speed that the zero-slip force offsets of a Magic Formula set leave is smaller) and every brake holds its wheel against its drive torque, the vehicle is at rest exactly and stays there until a drive torque exceeds its brake. Each wheel locking or breaking away, the standstill and the brake being applied or released are state events, the sign changes of six event indicators, located inside the integration step in Co-Simulation (to 1e-12 s) and by the importer's root finder in Model Exchange.
 
 Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at test_steer_start and a brake application (test_brake_torque, split as brake_torque) at test_brake_start, from initial_speed: braking in a turn down to standstill. Set test_steer = external and test_brake = false when a driver or controller drives the inputs.";
     const PARAMETER_SOURCE: &'static str = "CommonRoad vehicle 2 (BMW 320i): M. Althoff, G. Würsching, CommonRoad: Vehicle Models (2020), Tab. 6 (reference sheet section 5): total mass, yaw inertia, CG position and height, track widths, wheel radius and spin inertia, brake split T_sb = 0.66 and drive split T_se = 0 (rear-wheel drive). Tire: Magic Formula with Pacejka's Table A3.1 coefficients (205/60R15, a tire of this car's size; reference sheet section 8.5 a), the complete set with aligning moment (the CommonRoad tire set, tire_model = magic_formula_commonroad, has none). Rolling resistance: the tire library's Wong form 0.01 (1 + V/(160 km/h)). No aerodynamic drag (the data set has none).";
     const STATES: usize = 13;
-    const DISCRETE_ON_CLOCK: bool = true;
+    /// Each wheel's lock and release, standstill, brake applied or released.
+    const EVENT_INDICATORS: usize = 6;
     const STATE_VARIABLES: &'static [StateVariable] = &join_states::<13>(&[
         &[LONGITUDINAL_STATE],
         &LATERAL_MOTION_STATES,
@@ -644,6 +664,9 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         x.fill(0.0);
         x[VX] = self.initial_speed;
         x[WHEELS..WHEELS + 4].fill(self.initial_speed / self.wheel.radius);
+        for i in 0..4 {
+            self.corners[i].brake.start(x[WHEELS + i]);
+        }
     }
 
     fn next_breakpoint(&self, t: f64) -> Option<f64> {
@@ -677,6 +700,33 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         dx[TRIP].copy_from_slice(&Standstill::trip_rates(self.braking(t), held, vx.hypot(vy)));
     }
 
+    fn event_indicators(&self, t: f64, x: &[f64], z: &mut [f64]) {
+        let held = self.standstill.holds(Self::at_zero(x), self.held_at_rest(t));
+        // The free torques of a wheel at rest: at standstill the drive torque alone (the tires carry
+        // no force), while moving the tire's torque too (computed only when a wheel is at rest).
+        let motion = std::cell::OnceCell::new();
+        for i in 0..4 {
+            z[i] = self.corners[i].brake.indicator(x[WHEELS + i], || {
+                if held {
+                    self.torques(t, i)
+                } else {
+                    let motion: &Motion = motion.get_or_init(|| self.motion(t, x));
+                    (motion.free_torques[i], motion.brakes[i])
+                }
+            });
+        }
+        z[4] =
+            self.standstill.indicator(&self.standstill_speeds(x), self.tire.low_speed, self.hold_margin(t));
+        z[5] = if self.braking(t) { 1.0 } else { -1.0 };
+    }
+
+    /// The warm start of the load-transfer iteration follows the motion from substep to substep.
+    fn completed_step(&mut self, t: f64, x: &[f64]) {
+        if !self.standstill.holds(Self::at_zero(x), self.held_at_rest(t)) {
+            self.load_transfer_start = self.motion(t, x).acceleration;
+        }
+    }
+
     fn discrete_update(&mut self, t: f64, x: &mut [f64]) {
         let held_at_rest = self.held_at_rest(t);
         Standstill::reset_stopping(self.braking(t), &mut x[TRIP]);
@@ -688,11 +738,7 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
             self.load_transfer_start = motion.acceleration;
         }
         let low = self.tire.low_speed;
-        let reach =
-            self.cg_to_front_axle.max(self.cg_to_rear_axle).hypot(self.front_track.max(self.rear_track));
-        let slow = Standstill::slow(x[VX].hypot(x[VY]), low)
-            && Standstill::slow(x[YAW_RATE] * reach, low)
-            && (0..4).all(|i| Standstill::slow(x[WHEELS + i] * self.wheel.radius, low));
+        let slow = self.standstill_speeds(x).iter().all(|&speed| Standstill::slow(speed, low));
         if self.standstill.update(slow, held_at_rest) {
             x[VX..WHEELS].fill(0.0);
             for i in 0..4 {

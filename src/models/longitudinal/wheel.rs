@@ -4,8 +4,9 @@
 //! the wheel except the brake (drive, tire force, rolling-resistance moment) and `T_b ≥ 0` is the brake
 //! torque. The brake is Coulomb friction: while the wheel turns it opposes the spin with the full `T_b`;
 //! at rest it holds the wheel as long as `|T_free| ≤ T_b`. `sgn(ω)` is the spin direction at the start of
-//! the substep, so the right-hand side is smooth inside a substep; a spin that reaches or crosses zero is
-//! caught after the substep and the wheel is locked exactly at ω = 0 if the brake can hold it.
+//! the substep, so the right-hand side is smooth inside a substep. A model either locates the instant the
+//! spin reaches zero as a state event (`WheelBrake::indicator`) or catches it after the substep; the
+//! wheel is then locked exactly at ω = 0 if the brake can hold it.
 
 use crate::model::{Lens, StateVariable, Variable};
 use crate::tire::sign;
@@ -29,6 +30,25 @@ impl WheelBrake {
     /// `brake_torque` [N m].
     pub fn holds(&self, omega: f64, free_torque: f64, brake_torque: f64) -> bool {
         self.at_rest(omega) && free_torque.abs() <= brake_torque
+    }
+
+    /// The spin direction of a wheel starting at `omega` [rad/s] (before its first substep or event).
+    pub fn start(&mut self, omega: f64) {
+        self.direction = sign(omega) as i32;
+    }
+
+    /// Event indicator: while the wheel is at rest the brake's margin T_b − |T_free| [N m] (it breaks
+    /// away below 0), with (T_free, T_b) from `torques`, called only then; while it turns, ω [rad/s]
+    /// in its direction of spin (it reaches rest at 0).
+    pub fn indicator(&self, omega: f64, torques: impl FnOnce() -> (f64, f64)) -> f64 {
+        if self.at_rest(omega) {
+            let (free_torque, brake_torque) = torques();
+            brake_torque - free_torque.abs()
+        } else if self.direction != 0 {
+            omega * f64::from(self.direction)
+        } else {
+            omega.abs()
+        }
     }
 
     /// ω' [rad/s²] of a wheel of spin inertia `inertia` [kg m²] at spin `omega` [rad/s].
@@ -158,6 +178,19 @@ impl Standstill {
     /// (`at_zero`), and `held_at_rest`.
     pub fn holds(&self, at_zero: bool, held_at_rest: bool) -> bool {
         (self.stopped || at_zero) && held_at_rest
+    }
+
+    /// Event indicator: while moving, the largest of the speeds `speeds` [m/s] above the stop speed for
+    /// the low-speed threshold `low_speed` and the holding deficit −`hold_margin` (the vehicle comes to
+    /// rest where it turns negative); at rest `hold_margin` (it starts where that turns negative).
+    /// `hold_margin` is ≥ 0 exactly when the vehicle can be held at rest.
+    pub fn indicator(&self, speeds: &[f64], low_speed: f64, hold_margin: f64) -> f64 {
+        if self.stopped {
+            hold_margin
+        } else {
+            let stop = STOP_SPEED_FRACTION * low_speed;
+            speeds.iter().fold(-hold_margin, |z, speed| z.max(speed.abs() - stop))
+        }
     }
 
     /// After a substep, with `slow` (speeds below the stop speed) and `held_at_rest`: returns whether the

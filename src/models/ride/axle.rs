@@ -319,6 +319,8 @@ macro_rules! corner_names {
                     derivative_name: concat!("der(wheel_displacement", $suffix, ")"),
                     derivative_unit: "m/s",
                     description: concat!("Vertical displacement of the ", $place, "wheel centre from static equilibrium, up positive"),
+                    derivative_description: concat!("Time derivative of wheel_displacement", $suffix),
+                    nominal: 1.0,
                 },
                 StateVariable {
                     name: concat!("wheel_velocity", $suffix),
@@ -326,6 +328,8 @@ macro_rules! corner_names {
                     derivative_name: concat!("der(wheel_velocity", $suffix, ")"),
                     derivative_unit: "m/s2",
                     description: concat!("Vertical velocity of the ", $place, "wheel centre, up positive"),
+                    derivative_description: concat!("Time derivative of wheel_velocity", $suffix),
+                    nominal: 1.0,
                 },
             ],
         }

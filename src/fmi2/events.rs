@@ -1,0 +1,119 @@
+//! State events, one rule for both interfaces: the model's discrete logic runs wherever the sign
+//! (-, 0 or +) of one of its event indicators changes (`Model::event_indicators`).
+//!
+//! Co-Simulation checks the indicators after every accepted integration step and locates the first
+//! sign change by bisection on the step, integrating again from its start, to the clock resolution;
+//! the step then ends there and `discrete_update` runs. Model Exchange hands the indicators to the
+//! importer's root finder; fmi2NewDiscreteStates sees the change against the indicators remembered
+//! at the last event or completed integrator step and runs the same `discrete_update`. Inputs set
+//! between steps can change a sign too: Co-Simulation checks at the start of each fmi2DoStep.
+
+use super::instance::Instance;
+use crate::clock;
+use crate::model::Model;
+use crate::solver::Method;
+
+/// The sign class of an indicator: -1, 0 or +1 (NaN, which no model should produce, counts as 0).
+fn sign(z: f64) -> i8 {
+    if z > 0.0 {
+        1
+    } else if z < 0.0 {
+        -1
+    } else {
+        0
+    }
+}
+
+/// Whether any indicator changed its sign class from `before` to `after`.
+pub fn crossed(before: &[f64], after: &[f64]) -> bool {
+    before.iter().zip(after).any(|(&a, &b)| sign(a) != sign(b))
+}
+
+impl<M: Model> Instance<M> {
+    /// The indicators at time `t` and the current state, in `indicators_now`.
+    pub(super) fn evaluate_indicators(&mut self, t: f64) {
+        self.data.model.event_indicators(t, &self.data.x, &mut self.indicators_now);
+    }
+
+    /// Remembers the indicators at `t` as the reference for the next sign change.
+    pub(super) fn remember_indicators(&mut self, t: f64) {
+        self.data.model.event_indicators(t, &self.data.x, &mut self.indicators);
+    }
+
+    /// Whether an indicator at `t` has a sign other than the remembered one.
+    pub(super) fn indicators_crossed(&mut self, t: f64) -> bool {
+        if M::EVENT_INDICATORS == 0 {
+            return false;
+        }
+        self.evaluate_indicators(t);
+        crossed(&self.indicators, &self.indicators_now)
+    }
+
+    /// Runs the discrete logic at `t` if inputs set since the last step changed an indicator's sign.
+    pub(super) fn input_event(&mut self, t: f64) {
+        if self.indicators_crossed(t.next_up()) {
+            self.data.model.discrete_update(t, &mut self.data.x);
+            self.data.discrete_time = t;
+            self.data_changed();
+            self.event_with(|| format!("state event at t = {t} s from changed inputs"));
+        }
+        if M::EVENT_INDICATORS > 0 {
+            self.remember_indicators(t.next_up());
+        }
+    }
+
+    /// After an accepted step from `start` (state `x_before_substep`) to `end` (state `data.x`),
+    /// inside one substep: if an indicator changed sign, the first time it did (with `locate`; else
+    /// `end`), with `data.x` the state there (on the side past the crossing); otherwise None, and the
+    /// indicators at `end` are remembered.
+    pub(super) fn locate_crossing(&mut self, start: f64, end: f64, locate: bool) -> Option<f64> {
+        if M::EVENT_INDICATORS == 0 {
+            return None;
+        }
+        // Inside the substep, as the integrator evaluates it: just before its end.
+        let inside = |t: f64| t.min(end.next_down());
+        if !self.indicators_crossed(inside(end)) {
+            std::mem::swap(&mut self.indicators, &mut self.indicators_now);
+            return None;
+        }
+        if !locate {
+            return Some(end);
+        }
+        let (mut before, mut after) = (start, end);
+        while after - before > clock::resolution(after) {
+            let middle = 0.5 * (before + after);
+            self.step_from(start, middle);
+            if self.indicators_crossed(inside(middle)) {
+                after = middle;
+            } else {
+                before = middle;
+            }
+        }
+        self.step_from(start, after);
+        Some(after)
+    }
+
+    /// `data.x` integrated from `x_before_substep` at `start` to `t` in one step of the solver.
+    fn step_from(&mut self, start: f64, t: f64) {
+        let model = &self.data.model;
+        let derivatives = |t: f64, x: &[f64], dx: &mut [f64]| model.derivatives(t, x, dx);
+        match self.data.solver {
+            Method::Rk4 => {
+                self.data.x.copy_from_slice(&self.x_before_substep);
+                self.rk4.step(derivatives, start, t - start, &mut self.data.x);
+            }
+            Method::Dopri5 => {
+                let tolerance = self.data.solver_tolerance;
+                self.dopri5.try_step(
+                    derivatives,
+                    start,
+                    t - start,
+                    &self.x_before_substep,
+                    &mut self.x_trial,
+                    tolerance,
+                );
+                self.data.x.copy_from_slice(&self.x_trial);
+            }
+        }
+    }
+}
