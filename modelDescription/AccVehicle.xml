@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AccVehicle" guid="{f77a40bb-a755-561b-8d74-7e458c7cc042}" description="Adaptive cruise control closed loop: AccController driving the Powertrain vehicle behind a leader" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="AccVehicle" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="AccVehicle" guid="{52d1c3f5-0598-5641-7a13-773567c0bcca}" description="Adaptive cruise control closed loop: AccController driving the Powertrain vehicle behind a leader" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="AccVehicle" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="AccVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -303,71 +303,74 @@
     <ScalarVariable name="shift_request" valueReference="67" description="Shift the schedule asks for and the gearbox waits out: +1 up, -1 down, 0 none" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="shift_requested_at" valueReference="68" description="Time at which shift_request was first asked for" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="shift_requested_at" valueReference="68" description="Time at which shift_request was first asked for" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="gap" valueReference="69" description="Distance from the ego vehicle's front to the leader's rear while leader_in_lane; without a leader in the lane it holds the gap at the instant the leader left (initial_gap if there never was one)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="engine_speed_limit" valueReference="69" description="Engine speed held at a limit (discrete state): 1 at max_engine_speed, -1 at min_engine_speed, 0 free" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="gap" valueReference="70" description="Distance from the ego vehicle's front to the leader's rear while leader_in_lane; without a leader in the lane it holds the gap at the instant the leader left (initial_gap if there never was one)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="leader_in_lane" valueReference="70" description="A leader is in the ego's lane (the leader_present input, and the cut_out scenario has not yet taken it out): gap, leader_speed_total and gap control refer to it only then" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="leader_in_lane" valueReference="71" description="A leader is in the ego's lane (the leader_present input, and the cut_out scenario has not yet taken it out): gap, leader_speed_total and gap control refer to it only then" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="held_gap" valueReference="71" description="Gap when the leader left the lane (at cut_out_time, or the last substep tick with leader_present), reported as gap while there is no leader (discrete state)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="held_gap" valueReference="72" description="Gap when the leader left the lane (at cut_out_time, or at the last discrete instant with leader_present: a controller sample, a shift), reported as gap while there is no leader (discrete state)" causality="local" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="72" description="Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver" valueReference="73" description="Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver_max_step" valueReference="73" description="Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver_max_step" valueReference="74" description="Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001" min="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="solver_tolerance" valueReference="74" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver_tolerance" valueReference="75" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="leader_position" valueReference="75" description="Position of the leader along the lane, measured like distance from the ego's front at the start time: initial_gap at the start, gap = leader_position - distance" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="leader_position" valueReference="76" description="Position of the leader along the lane, measured like distance from the ego's front at the start time: initial_gap at the start, gap = leader_position - distance" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="der(engine_speed)" valueReference="76" description="Time derivative of engine_speed" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(engine_speed)" valueReference="77" description="Time derivative of engine_speed" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="56"/>
     </ScalarVariable>
-    <ScalarVariable name="der(vehicle_speed)" valueReference="77" description="Time derivative of vehicle_speed" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(vehicle_speed)" valueReference="78" description="Time derivative of vehicle_speed" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="65"/>
     </ScalarVariable>
-    <ScalarVariable name="der(distance)" valueReference="78" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(distance)" valueReference="79" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="67"/>
     </ScalarVariable>
-    <ScalarVariable name="der(leader_position)" valueReference="79" description="Time derivative of leader_position" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="76"/>
+    <ScalarVariable name="der(leader_position)" valueReference="80" description="Time derivative of leader_position" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="77"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="9" dependencies="7"/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies="55"/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies="8"/>
+      <Unknown index="9" dependencies="7 56 65 67 77"/>
+      <Unknown index="18" dependencies="56 65 67 77"/>
+      <Unknown index="19" dependencies="56 65 67 77"/>
+      <Unknown index="20" dependencies="56 65 67 77"/>
+      <Unknown index="21" dependencies="56 65 67 77"/>
+      <Unknown index="22" dependencies="56 65 67 77"/>
+      <Unknown index="56" dependencies="56 65 67 77"/>
+      <Unknown index="57" dependencies="56 65 67 77"/>
+      <Unknown index="58" dependencies="56 65 67 77"/>
+      <Unknown index="59" dependencies="56 65 67 77"/>
+      <Unknown index="60" dependencies="56 65 67 77"/>
+      <Unknown index="61" dependencies="56 65 67 77"/>
+      <Unknown index="62" dependencies="56 65 67 77"/>
+      <Unknown index="63" dependencies="56 65 67 77"/>
+      <Unknown index="64" dependencies="56 65 67 77"/>
+      <Unknown index="65" dependencies="56 65 67 77"/>
+      <Unknown index="66" dependencies="55 56 65 67 77"/>
+      <Unknown index="67" dependencies="56 65 67 77"/>
+      <Unknown index="71" dependencies="56 65 67 77"/>
+      <Unknown index="72" dependencies="8 56 65 67 77"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
       <Unknown index="80"/>
+      <Unknown index="81"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -388,13 +391,13 @@
       <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
-      <Unknown index="70"/>
       <Unknown index="71"/>
-      <Unknown index="76"/>
+      <Unknown index="72"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
       <Unknown index="80"/>
+      <Unknown index="81"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

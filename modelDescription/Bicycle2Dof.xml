@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Bicycle2Dof" guid="{e6641aa7-a9a5-04b6-3666-5bc0eab7dfa1}" description="2DOF bicycle handling model: lateral velocity and yaw rate at constant speed, side-force and side-wind disturbances, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Bicycle2Dof" guid="{5037574e-7c52-4f34-c02b-540938c70465}" description="2DOF bicycle handling model: lateral velocity and yaw rate at constant speed, side-force and side-wind disturbances, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Bicycle2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Bicycle2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -289,19 +289,19 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies="11"/>
-      <Unknown index="23" dependencies="11 13 15 39 40"/>
-      <Unknown index="24" dependencies="11 39 40"/>
-      <Unknown index="25" dependencies="11"/>
-      <Unknown index="26" dependencies="11 39 40"/>
-      <Unknown index="27" dependencies="11"/>
-      <Unknown index="28" dependencies="11 15"/>
-      <Unknown index="45" dependencies="39 40"/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
+      <Unknown index="20" dependencies="20 21 46 47 48"/>
+      <Unknown index="21" dependencies="20 21 46 47 48"/>
+      <Unknown index="22" dependencies="11 20 21 46 47 48"/>
+      <Unknown index="23" dependencies="11 13 15 20 21 39 40 46 47 48"/>
+      <Unknown index="24" dependencies="11 20 21 39 40 46 47 48"/>
+      <Unknown index="25" dependencies="11 20 21 46 47 48"/>
+      <Unknown index="26" dependencies="11 20 21 39 40 46 47 48"/>
+      <Unknown index="27" dependencies="11 20 21 46 47 48"/>
+      <Unknown index="28" dependencies="11 15 20 21 46 47 48"/>
+      <Unknown index="45" dependencies="20 21 39 40 46 47 48"/>
+      <Unknown index="46" dependencies="20 21 46 47 48"/>
+      <Unknown index="47" dependencies="20 21 46 47 48"/>
+      <Unknown index="48" dependencies="20 21 46 47 48"/>
     </Outputs>
     <Derivatives>
       <Unknown index="52"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BouncePitch2Dof" guid="{23b71f92-3a43-e9fa-2085-3cbd9b53918f}" description="Bounce and pitch, 2 DOF: rigid body on front and rear suspensions standing on the road (no wheel masses)" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BouncePitch2Dof" guid="{d9339a19-93bc-80a6-5e50-496fb1bf0d75}" description="Bounce and pitch, 2 DOF: rigid body on front and rear suspensions standing on the road (no wheel masses)" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BouncePitch2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="BouncePitch2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -223,28 +223,28 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies="15 16 17 18"/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies="15 16 17 18"/>
-      <Unknown index="25" dependencies="15"/>
-      <Unknown index="26" dependencies="15 16 17 18"/>
-      <Unknown index="27" dependencies="15 16"/>
-      <Unknown index="28" dependencies="15 16"/>
-      <Unknown index="29" dependencies="17"/>
-      <Unknown index="30" dependencies="15 16 17 18"/>
-      <Unknown index="31" dependencies="17 18"/>
-      <Unknown index="32" dependencies="17 18"/>
+      <Unknown index="19" dependencies="19"/>
+      <Unknown index="20" dependencies="20"/>
+      <Unknown index="21" dependencies="15 16 17 18 19 20 22 23"/>
+      <Unknown index="22" dependencies="22"/>
+      <Unknown index="23" dependencies="23"/>
+      <Unknown index="24" dependencies="15 16 17 18 19 20 22 23"/>
+      <Unknown index="25" dependencies="15 19 22"/>
+      <Unknown index="26" dependencies="15 16 17 18 19 20 22 23"/>
+      <Unknown index="27" dependencies="15 16 19 20 22 23"/>
+      <Unknown index="28" dependencies="15 16 19 20 22 23"/>
+      <Unknown index="29" dependencies="17 19 22"/>
+      <Unknown index="30" dependencies="15 16 17 18 19 20 22 23"/>
+      <Unknown index="31" dependencies="17 18 19 20 22 23"/>
+      <Unknown index="32" dependencies="17 18 19 20 22 23"/>
       <Unknown index="33" dependencies="15"/>
       <Unknown index="34" dependencies="17"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
+      <Unknown index="42" dependencies="20"/>
+      <Unknown index="43" dependencies="23"/>
+      <Unknown index="44" dependencies="15 16 17 18 19 20 22 23"/>
+      <Unknown index="45" dependencies="15 16 17 18 19 20 22 23"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="5"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar7Dof" guid="{2d5f9025-67ba-facb-6223-6e3f427fa8e2}" description="Full-car ride model, 7 DOF: body bounce, pitch and roll, four wheel masses, front and rear anti-roll bars" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar7Dof" guid="{7fc8697b-bf37-eb76-6168-aa8d64ebae2a}" description="Full-car ride model, 7 DOF: body bounce, pitch and roll, four wheel masses, front and rear anti-roll bars" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar7Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="FullCar7Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -435,67 +435,67 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies="35"/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies="35"/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies="27 28"/>
-      <Unknown index="50" dependencies="27"/>
-      <Unknown index="51" dependencies="27 28"/>
-      <Unknown index="52" dependencies="27 28"/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies="35"/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies="29 30"/>
-      <Unknown index="58" dependencies="29"/>
-      <Unknown index="59" dependencies="29 30"/>
-      <Unknown index="60" dependencies="29 30"/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies="35"/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="31 32"/>
-      <Unknown index="66" dependencies="31"/>
-      <Unknown index="67" dependencies="31 32"/>
-      <Unknown index="68" dependencies="31 32"/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies="35"/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies="33 34"/>
-      <Unknown index="74" dependencies="33"/>
-      <Unknown index="75" dependencies="33 34"/>
-      <Unknown index="76" dependencies="33 34"/>
+      <Unknown index="36" dependencies="36"/>
+      <Unknown index="37" dependencies="37"/>
+      <Unknown index="38" dependencies="36 37 39 40 47 48 55 56 63 64 71 72"/>
+      <Unknown index="39" dependencies="39"/>
+      <Unknown index="40" dependencies="40"/>
+      <Unknown index="41" dependencies="36 37 39 40 47 48 55 56 63 64 71 72"/>
+      <Unknown index="42" dependencies="42"/>
+      <Unknown index="43" dependencies="43"/>
+      <Unknown index="44" dependencies="35 42 43 47 48 55 56 63 64 71 72"/>
+      <Unknown index="45" dependencies="36 39 42 47"/>
+      <Unknown index="46" dependencies="35 36 37 39 40 42 43 47 48 55 56 63 64 71 72"/>
+      <Unknown index="47" dependencies="47"/>
+      <Unknown index="48" dependencies="48"/>
+      <Unknown index="49" dependencies="27 28 36 37 39 40 42 43 47 48 55"/>
+      <Unknown index="50" dependencies="27 47"/>
+      <Unknown index="51" dependencies="27 28 47 48"/>
+      <Unknown index="52" dependencies="27 28 47 48"/>
+      <Unknown index="53" dependencies="36 39 42 55"/>
+      <Unknown index="54" dependencies="35 36 37 39 40 42 43 47 48 55 56 63 64 71 72"/>
+      <Unknown index="55" dependencies="55"/>
+      <Unknown index="56" dependencies="56"/>
+      <Unknown index="57" dependencies="29 30 36 37 39 40 42 43 47 55 56"/>
+      <Unknown index="58" dependencies="29 55"/>
+      <Unknown index="59" dependencies="29 30 55 56"/>
+      <Unknown index="60" dependencies="29 30 55 56"/>
+      <Unknown index="61" dependencies="36 39 42 63"/>
+      <Unknown index="62" dependencies="35 36 37 39 40 42 43 47 48 55 56 63 64 71 72"/>
+      <Unknown index="63" dependencies="63"/>
+      <Unknown index="64" dependencies="64"/>
+      <Unknown index="65" dependencies="31 32 36 37 39 40 42 43 63 64 71"/>
+      <Unknown index="66" dependencies="31 63"/>
+      <Unknown index="67" dependencies="31 32 63 64"/>
+      <Unknown index="68" dependencies="31 32 63 64"/>
+      <Unknown index="69" dependencies="36 39 42 71"/>
+      <Unknown index="70" dependencies="35 36 37 39 40 42 43 47 48 55 56 63 64 71 72"/>
+      <Unknown index="71" dependencies="71"/>
+      <Unknown index="72" dependencies="72"/>
+      <Unknown index="73" dependencies="33 34 36 37 39 40 42 43 63 71 72"/>
+      <Unknown index="74" dependencies="33 71"/>
+      <Unknown index="75" dependencies="33 34 71 72"/>
+      <Unknown index="76" dependencies="33 34 71 72"/>
       <Unknown index="77" dependencies="27"/>
       <Unknown index="78" dependencies="29"/>
       <Unknown index="79" dependencies="31"/>
       <Unknown index="80" dependencies="33"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
+      <Unknown index="98" dependencies="37"/>
+      <Unknown index="99" dependencies="40"/>
+      <Unknown index="100" dependencies="43"/>
+      <Unknown index="101" dependencies="48"/>
+      <Unknown index="102" dependencies="56"/>
+      <Unknown index="103" dependencies="64"/>
+      <Unknown index="104" dependencies="72"/>
+      <Unknown index="105" dependencies="36 37 39 40 47 48 55 56 63 64 71 72"/>
+      <Unknown index="106" dependencies="36 37 39 40 47 48 55 56 63 64 71 72"/>
+      <Unknown index="107" dependencies="35 42 43 47 48 55 56 63 64 71 72"/>
+      <Unknown index="108" dependencies="27 28 36 37 39 40 42 43 47 48 55"/>
+      <Unknown index="109" dependencies="29 30 36 37 39 40 42 43 47 55 56"/>
+      <Unknown index="110" dependencies="31 32 36 37 39 40 42 43 63 64 71"/>
+      <Unknown index="111" dependencies="33 34 36 37 39 40 42 43 63 71 72"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="6"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KinematicBicycle" guid="{88f7789e-faba-d9cc-1f64-529be7762a2a}" description="Kinematic bicycle (lateral vehicle kinematic model): path from speed and front/rear steer angles, no tire slip" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KinematicBicycle" guid="{ec8f1169-8468-d1bf-25c0-0f27c60eadf4}" description="Kinematic bicycle (lateral vehicle kinematic model): path from speed and front/rear steer angles, no tire slip" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="KinematicBicycle" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="KinematicBicycle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -135,14 +135,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="6" dependencies="4 10 11"/>
-      <Unknown index="7" dependencies="3 4 10 11"/>
-      <Unknown index="8" dependencies="4 10 11"/>
-      <Unknown index="9" dependencies="4 10 11"/>
-      <Unknown index="16" dependencies="10 11"/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
+      <Unknown index="6" dependencies="4 10 11 17 18 19"/>
+      <Unknown index="7" dependencies="3 4 10 11 17 18 19"/>
+      <Unknown index="8" dependencies="4 10 11 17 18 19"/>
+      <Unknown index="9" dependencies="4 10 11 17 18 19"/>
+      <Unknown index="16" dependencies="10 11 17 18 19"/>
+      <Unknown index="17" dependencies="17 18 19"/>
+      <Unknown index="18" dependencies="17 18 19"/>
+      <Unknown index="19" dependencies="17 18 19"/>
     </Outputs>
     <Derivatives>
       <Unknown index="23"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Longitudinal2Dof" guid="{d877fac6-29c8-a7b6-1bb6-6d9105092ac9}" description="Longitudinal quarter vehicle, 2 DOF (speed, wheel spin) with brake hydraulics and ABS" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="4">
+<fmiModelDescription fmiVersion="2.0" modelName="Longitudinal2Dof" guid="{3c9080f3-ba78-9436-a14c-efa9c4a89151}" description="Longitudinal quarter vehicle, 2 DOF (speed, wheel spin) with brake hydraulics and ABS" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="4">
   <ModelExchange modelIdentifier="Longitudinal2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Longitudinal2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -306,22 +306,22 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies="33 35"/>
-      <Unknown index="40" dependencies="33"/>
-      <Unknown index="41" dependencies="33"/>
-      <Unknown index="42" dependencies="34"/>
-      <Unknown index="43" dependencies="33 34 35"/>
-      <Unknown index="44" dependencies="33 34 35"/>
-      <Unknown index="45" dependencies="31"/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
+      <Unknown index="26" dependencies="36 37 49 50 51 57 58"/>
+      <Unknown index="36" dependencies="36 37 49 50 51 57 58"/>
+      <Unknown index="37" dependencies="36 37 49 50 51 57 58"/>
+      <Unknown index="38" dependencies="36 37 49 50 51 57 58"/>
+      <Unknown index="39" dependencies="33 35 36 37 49 50 51 57 58"/>
+      <Unknown index="40" dependencies="33 36 37 49 50 51 57 58"/>
+      <Unknown index="41" dependencies="33 36 37 49 50 51 57 58"/>
+      <Unknown index="42" dependencies="34 36 37 49 50 51 57 58"/>
+      <Unknown index="43" dependencies="33 34 35 36 37 49 50 51 57 58"/>
+      <Unknown index="44" dependencies="33 34 35 36 37 49 50 51 57 58"/>
+      <Unknown index="45" dependencies="31 36 37 49 50 51 57 58"/>
+      <Unknown index="46" dependencies="36 37 49 50 51 57 58"/>
+      <Unknown index="49" dependencies="36 37 49 50 51 57 58"/>
+      <Unknown index="50" dependencies="36 37 49 50 51 57 58"/>
+      <Unknown index="51" dependencies="36 37 49 50 51 57 58"/>
+      <Unknown index="52" dependencies="36 37 49 50 51 57 58"/>
     </Outputs>
     <Derivatives>
       <Unknown index="59"/>

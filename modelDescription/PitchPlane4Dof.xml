@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PitchPlane4Dof" guid="{9bc9b4ba-ac9f-4885-5f74-85b890b50fbe}" description="Half car in the pitch plane, 4 DOF: body bounce and pitch, front and rear wheel masses on tire springs" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PitchPlane4Dof" guid="{9a3f0dca-5462-218d-ec09-bb88c8799c56}" description="Half car in the pitch plane, 4 DOF: body bounce and pitch, front and rear wheel masses on tire springs" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PitchPlane4Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="PitchPlane4Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -289,40 +289,40 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies="21 22"/>
-      <Unknown index="36" dependencies="21"/>
-      <Unknown index="37" dependencies="21 22"/>
-      <Unknown index="38" dependencies="21 22"/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies="23 24"/>
-      <Unknown index="44" dependencies="23"/>
-      <Unknown index="45" dependencies="23 24"/>
-      <Unknown index="46" dependencies="23 24"/>
+      <Unknown index="25" dependencies="25"/>
+      <Unknown index="26" dependencies="26"/>
+      <Unknown index="27" dependencies="25 26 28 29 33 34 41 42"/>
+      <Unknown index="28" dependencies="28"/>
+      <Unknown index="29" dependencies="29"/>
+      <Unknown index="30" dependencies="25 26 28 29 33 34 41 42"/>
+      <Unknown index="31" dependencies="25 28 33"/>
+      <Unknown index="32" dependencies="25 26 28 29 33 34 41 42"/>
+      <Unknown index="33" dependencies="33"/>
+      <Unknown index="34" dependencies="34"/>
+      <Unknown index="35" dependencies="21 22 25 26 28 29 33 34"/>
+      <Unknown index="36" dependencies="21 33"/>
+      <Unknown index="37" dependencies="21 22 33 34"/>
+      <Unknown index="38" dependencies="21 22 33 34"/>
+      <Unknown index="39" dependencies="25 28 41"/>
+      <Unknown index="40" dependencies="25 26 28 29 33 34 41 42"/>
+      <Unknown index="41" dependencies="41"/>
+      <Unknown index="42" dependencies="42"/>
+      <Unknown index="43" dependencies="23 24 25 26 28 29 41 42"/>
+      <Unknown index="44" dependencies="23 41"/>
+      <Unknown index="45" dependencies="23 24 41 42"/>
+      <Unknown index="46" dependencies="23 24 41 42"/>
       <Unknown index="47" dependencies="21"/>
       <Unknown index="48" dependencies="23"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
+      <Unknown index="60" dependencies="26"/>
+      <Unknown index="61" dependencies="29"/>
+      <Unknown index="62" dependencies="34"/>
+      <Unknown index="63" dependencies="42"/>
+      <Unknown index="64" dependencies="25 26 28 29 33 34 41 42"/>
+      <Unknown index="65" dependencies="25 26 28 29 33 34 41 42"/>
+      <Unknown index="66" dependencies="21 22 25 26 28 29 33 34"/>
+      <Unknown index="67" dependencies="23 24 25 26 28 29 41 42"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="5"/>

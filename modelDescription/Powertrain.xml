@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Powertrain" guid="{69e9613a-4235-a831-cb82-32f7a43aec89}" description="Vehicle with engine map, torque converter, 4-speed automatic gearbox with shift schedule, final drive, road load and brake" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="Powertrain" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Powertrain" guid="{65321908-d251-d16f-ffa0-4cb12941c69a}" description="Vehicle with engine map, torque converter, 4-speed automatic gearbox with shift schedule, final drive, road load and brake" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="Powertrain" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Powertrain" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -198,48 +198,51 @@
     <ScalarVariable name="shift_request" valueReference="41" description="Shift the schedule asks for and the gearbox waits out: +1 up, -1 down, 0 none" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="shift_requested_at" valueReference="42" description="Time at which shift_request was first asked for" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="shift_requested_at" valueReference="42" description="Time at which shift_request was first asked for" causality="local" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="43" description="Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine_speed_limit" valueReference="43" description="Engine speed held at a limit (discrete state): 1 at max_engine_speed, -1 at min_engine_speed, 0 free" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="solver" valueReference="44" description="Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver_max_step" valueReference="44" description="Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver_max_step" valueReference="45" description="Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001" min="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="solver_tolerance" valueReference="45" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver_tolerance" valueReference="46" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(engine_speed)" valueReference="46" description="Time derivative of engine_speed" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(engine_speed)" valueReference="47" description="Time derivative of engine_speed" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="30"/>
     </ScalarVariable>
-    <ScalarVariable name="der(vehicle_speed)" valueReference="47" description="Time derivative of vehicle_speed" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(vehicle_speed)" valueReference="48" description="Time derivative of vehicle_speed" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="39"/>
     </ScalarVariable>
-    <ScalarVariable name="der(distance)" valueReference="48" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(distance)" valueReference="49" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="41"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="5" dependencies="1"/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies="1"/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies="2"/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies="2 29"/>
-      <Unknown index="41" dependencies=""/>
+      <Unknown index="5" dependencies="1 30 39 41"/>
+      <Unknown index="30" dependencies="30 39 41"/>
+      <Unknown index="31" dependencies="1 30 39 41"/>
+      <Unknown index="32" dependencies="30 39 41"/>
+      <Unknown index="33" dependencies="30 39 41"/>
+      <Unknown index="34" dependencies="30 39 41"/>
+      <Unknown index="35" dependencies="30 39 41"/>
+      <Unknown index="36" dependencies="2 30 39 41"/>
+      <Unknown index="37" dependencies="30 39 41"/>
+      <Unknown index="38" dependencies="30 39 41"/>
+      <Unknown index="39" dependencies="30 39 41"/>
+      <Unknown index="40" dependencies="2 29 30 39 41"/>
+      <Unknown index="41" dependencies="30 39 41"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
+      <Unknown index="50"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="5"/>
@@ -255,9 +258,9 @@
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
-      <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
+      <Unknown index="50"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar1Dof" guid="{3b64f793-c57b-cbb3-1ab9-5bf0088a7792}" description="Quarter car, 1 DOF: body on suspension spring and damper over a rigid tire" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar1Dof" guid="{c83d29f4-7af9-173e-3f4a-d9e0254175d0}" description="Quarter car, 1 DOF: body on suspension spring and damper over a rigid tire" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="QuarterCar1Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="QuarterCar1Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -141,16 +141,16 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies="11 12"/>
-      <Unknown index="7" dependencies="11"/>
-      <Unknown index="8" dependencies="11 12"/>
+      <Unknown index="4" dependencies="4"/>
+      <Unknown index="5" dependencies="5"/>
+      <Unknown index="6" dependencies="4 5 11 12"/>
+      <Unknown index="7" dependencies="4 11"/>
+      <Unknown index="8" dependencies="4 5 11 12"/>
       <Unknown index="18" dependencies="11"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
+      <Unknown index="22" dependencies="5"/>
+      <Unknown index="23" dependencies="4 5 11 12"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>

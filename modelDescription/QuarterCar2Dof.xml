@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar2Dof" guid="{3886a63d-dd5e-0eff-b51b-077559d1ba32}" description="Quarter car, 2 DOF: sprung and unsprung masses, suspension and tire springs and dampers" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar2Dof" guid="{463e2600-e87a-90e5-d955-5c374b7bea45}" description="Quarter car, 2 DOF: sprung and unsprung masses, suspension and tire springs and dampers" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="QuarterCar2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="QuarterCar2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -180,24 +180,24 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
+      <Unknown index="4" dependencies="4"/>
+      <Unknown index="5" dependencies="5"/>
+      <Unknown index="6" dependencies="4 5 22 23"/>
+      <Unknown index="7" dependencies="4 22"/>
+      <Unknown index="8" dependencies="4 5 22 23"/>
       <Unknown index="18" dependencies="11"/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies="11 12"/>
-      <Unknown index="25" dependencies="11"/>
-      <Unknown index="26" dependencies="11 12"/>
-      <Unknown index="27" dependencies="11 12"/>
+      <Unknown index="22" dependencies="22"/>
+      <Unknown index="23" dependencies="23"/>
+      <Unknown index="24" dependencies="4 5 11 12 22 23"/>
+      <Unknown index="25" dependencies="11 22"/>
+      <Unknown index="26" dependencies="11 12 22 23"/>
+      <Unknown index="27" dependencies="11 12 22 23"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
+      <Unknown index="33" dependencies="5"/>
+      <Unknown index="34" dependencies="4 5 22 23"/>
+      <Unknown index="35" dependencies="23"/>
+      <Unknown index="36" dependencies="4 5 11 12 22 23"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>

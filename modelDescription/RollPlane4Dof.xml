@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RollPlane4Dof" guid="{2c36ed68-f8a6-ac30-5edc-5e097f787569}" description="Half car in the roll plane, 4 DOF: body bounce and roll, left and right wheel masses, anti-roll bar" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RollPlane4Dof" guid="{2ab42a23-8690-cde6-6101-9825b6ec1eb1}" description="Half car in the roll plane, 4 DOF: body bounce and roll, left and right wheel masses, anti-roll bar" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RollPlane4Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RollPlane4Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -291,40 +291,40 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies="20"/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies="20"/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies="16 17"/>
-      <Unknown index="32" dependencies="16"/>
-      <Unknown index="33" dependencies="16 17"/>
-      <Unknown index="34" dependencies="16 17"/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies="20"/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies="18 19"/>
-      <Unknown index="40" dependencies="18"/>
-      <Unknown index="41" dependencies="18 19"/>
-      <Unknown index="42" dependencies="18 19"/>
+      <Unknown index="21" dependencies="21"/>
+      <Unknown index="22" dependencies="22"/>
+      <Unknown index="23" dependencies="21 22 29 30 37 38"/>
+      <Unknown index="24" dependencies="24"/>
+      <Unknown index="25" dependencies="25"/>
+      <Unknown index="26" dependencies="20 24 25 29 30 37 38"/>
+      <Unknown index="27" dependencies="21 24 29"/>
+      <Unknown index="28" dependencies="20 21 22 24 25 29 30 37 38"/>
+      <Unknown index="29" dependencies="29"/>
+      <Unknown index="30" dependencies="30"/>
+      <Unknown index="31" dependencies="16 17 21 22 24 25 29 30 37"/>
+      <Unknown index="32" dependencies="16 29"/>
+      <Unknown index="33" dependencies="16 17 29 30"/>
+      <Unknown index="34" dependencies="16 17 29 30"/>
+      <Unknown index="35" dependencies="21 24 37"/>
+      <Unknown index="36" dependencies="20 21 22 24 25 29 30 37 38"/>
+      <Unknown index="37" dependencies="37"/>
+      <Unknown index="38" dependencies="38"/>
+      <Unknown index="39" dependencies="18 19 21 22 24 25 29 37 38"/>
+      <Unknown index="40" dependencies="18 37"/>
+      <Unknown index="41" dependencies="18 19 37 38"/>
+      <Unknown index="42" dependencies="18 19 37 38"/>
       <Unknown index="43" dependencies="16"/>
       <Unknown index="44" dependencies="18"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
+      <Unknown index="56" dependencies="22"/>
+      <Unknown index="57" dependencies="25"/>
+      <Unknown index="58" dependencies="30"/>
+      <Unknown index="59" dependencies="38"/>
+      <Unknown index="60" dependencies="21 22 29 30 37 38"/>
+      <Unknown index="61" dependencies="20 24 25 29 30 37 38"/>
+      <Unknown index="62" dependencies="16 17 21 22 24 25 29 30 37"/>
+      <Unknown index="63" dependencies="18 19 21 22 24 25 29 37 38"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="21"/>

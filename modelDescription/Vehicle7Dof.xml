@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle7Dof" guid="{9d079a30-6a07-8587-ea2e-48f294186473}" description="Planar vehicle, 7 DOF (vx, vy, yaw rate, four wheel spins) with quasi-static load transfer" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle7Dof" guid="{4dc2d510-846c-3577-84bd-2e7c5d38a27f}" description="Planar vehicle, 7 DOF (vx, vy, yaw rate, four wheel spins) with quasi-static load transfer" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="Vehicle7Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Vehicle7Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -450,51 +450,51 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="28" dependencies="22 23"/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies="22 23"/>
-      <Unknown index="39" dependencies="22 23"/>
-      <Unknown index="40" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="41" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="42" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="43" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="22 23"/>
-      <Unknown index="51" dependencies="22 23"/>
-      <Unknown index="52" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="53" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="54" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="55" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="65" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="66" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="67" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="77" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="78" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="79" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="91" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="92" dependencies="22 23 36 48 60 72"/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
+      <Unknown index="28" dependencies="22 23 37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="37" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="38" dependencies="22 23 37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="39" dependencies="22 23 37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="40" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="41" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="42" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="43" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="49" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="50" dependencies="22 23 37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="51" dependencies="22 23 37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="52" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="53" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="54" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="55" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="61" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="62" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="63" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="64" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="65" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="66" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="67" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="73" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="74" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="75" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="76" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="77" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="78" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="79" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="82" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="83" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="84" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="85" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="86" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="87" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="88" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="89" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="90" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="91" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="92" dependencies="22 23 36 37 48 49 60 61 72 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="93" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="96" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="97" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="98" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
+      <Unknown index="99" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
     </Outputs>
     <Derivatives>
       <Unknown index="104"/>

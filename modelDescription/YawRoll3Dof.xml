@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="YawRoll3Dof" guid="{ca8d8687-c05f-895e-6cae-fa9702a672d1}" description="3DOF yaw-roll handling model: lateral velocity, yaw rate and sprung-mass roll, lateral load transfer per axle, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="YawRoll3Dof" guid="{a2dee9f2-fa18-7837-a13a-ea51d2b39697}" description="3DOF yaw-roll handling model: lateral velocity, yaw rate and sprung-mass roll, lateral load transfer per axle, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="YawRoll3Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="YawRoll3Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -377,28 +377,28 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies="11"/>
-      <Unknown index="23" dependencies="11 13 15 39 40"/>
-      <Unknown index="24" dependencies="11 39 40"/>
-      <Unknown index="25" dependencies="11"/>
-      <Unknown index="26" dependencies="11 39 40"/>
-      <Unknown index="27" dependencies="11"/>
-      <Unknown index="28" dependencies="11 15"/>
-      <Unknown index="45" dependencies="39 40"/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="54" dependencies="11"/>
-      <Unknown index="55" dependencies="11"/>
-      <Unknown index="56" dependencies="11"/>
-      <Unknown index="62" dependencies="11"/>
-      <Unknown index="63" dependencies="11"/>
-      <Unknown index="64" dependencies="11"/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies="11 13 15 39 40"/>
+      <Unknown index="20" dependencies="20 21 46 47 48 68 69"/>
+      <Unknown index="21" dependencies="20 21 46 47 48 68 69"/>
+      <Unknown index="22" dependencies="11 20 21 46 47 48 68 69"/>
+      <Unknown index="23" dependencies="11 13 15 20 21 39 40 46 47 48 68 69"/>
+      <Unknown index="24" dependencies="11 20 21 39 40 46 47 48 68 69"/>
+      <Unknown index="25" dependencies="11 20 21 46 47 48 68 69"/>
+      <Unknown index="26" dependencies="11 20 21 39 40 46 47 48 68 69"/>
+      <Unknown index="27" dependencies="11 20 21 46 47 48 68 69"/>
+      <Unknown index="28" dependencies="11 15 20 21 46 47 48 68 69"/>
+      <Unknown index="45" dependencies="20 21 39 40 46 47 48 68 69"/>
+      <Unknown index="46" dependencies="20 21 46 47 48 68 69"/>
+      <Unknown index="47" dependencies="20 21 46 47 48 68 69"/>
+      <Unknown index="48" dependencies="20 21 46 47 48 68 69"/>
+      <Unknown index="54" dependencies="11 20 21 46 47 48 68 69"/>
+      <Unknown index="55" dependencies="11 20 21 46 47 48 68 69"/>
+      <Unknown index="56" dependencies="11 20 21 46 47 48 68 69"/>
+      <Unknown index="62" dependencies="11 20 21 46 47 48 68 69"/>
+      <Unknown index="63" dependencies="11 20 21 46 47 48 68 69"/>
+      <Unknown index="64" dependencies="11 20 21 46 47 48 68 69"/>
+      <Unknown index="68" dependencies="20 21 46 47 48 68 69"/>
+      <Unknown index="69" dependencies="20 21 46 47 48 68 69"/>
+      <Unknown index="70" dependencies="11 13 15 20 21 39 40 46 47 48 68 69"/>
     </Outputs>
     <Derivatives>
       <Unknown index="77"/>

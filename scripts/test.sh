@@ -13,11 +13,23 @@ cargo fmt --all -- --check
 echo "== cargo clippy -D warnings (linux64, and win64 for the Windows-only code)"
 cargo clippy --release --workspace --all-targets --locked -- -D warnings
 cargo clippy --release -p vdfmu --all-targets --locked --target x86_64-pc-windows-gnu -- -D warnings
-echo "== Rust tests (unit, C API against dist/*.fmu, committed modelDescription files)"
-# -p vdfmu: the FMU crates are one-line wrappers with no tests of their own.
-cargo test --release -p vdfmu --locked
-echo "== Python tests (fmpy against dist/*.fmu, independent scipy references, binaries of all platforms)"
-"$PYTHON" -m pytest tests/python -q
+echo "== Rust tests and Python tests, side by side (each mostly keeps one core busy)"
+# Rust: unit, C API against dist/*.fmu, committed modelDescription files; -p vdfmu: the FMU crates are
+# one-line wrappers with no tests of their own. Its output is shown once both are done.
+# Python: fmpy against dist/*.fmu, independent scipy references, binaries of all platforms.
+rust_log=target/rust-tests.log
+cargo test --release -p vdfmu --locked > "$rust_log" 2>&1 &
+rust_tests=$!
+python_status=0
+"$PYTHON" -m pytest tests/python -q || python_status=$?
+rust_status=0
+wait "$rust_tests" || rust_status=$?
+echo "== Rust tests (output of cargo test)"
+cat "$rust_log"
+if [ "$rust_status" -ne 0 ] || [ "$python_status" -ne 0 ]; then
+  echo "test.sh: Rust tests exited with $rust_status, Python tests with $python_status" >&2
+  exit 1
+fi
 
 echo "== win64 under wine"
 if command -v wine > /dev/null 2>&1; then

@@ -382,27 +382,35 @@ fn enum_types(interface: &Interface) -> Vec<&'static EnumType> {
 fn model_structure(interface: &Interface) -> ModelStructure {
     let index =
         |name: &str| interface.value_reference(name).expect("dependency checked by Interface::check") + 1;
+    let states: Vec<usize> = interface.variables.iter().filter_map(|v| v.derivative_of).collect();
+    // The knowns an unknown depends on (FMI 2.0 section 2.2.8: inputs and, for Model Exchange,
+    // continuous states), as 1-based indices: the inputs it names and the states it depends on.
+    let known = |v: &VariableSpec| {
+        let on_states = v.state_dependencies.as_deref().unwrap_or(&states);
+        let mut deps: Vec<usize> = v.dependencies.iter().map(|d| index(d)).collect();
+        deps.extend(on_states.iter().map(|vr| vr + 1));
+        deps.sort_unstable();
+        deps.iter().map(usize::to_string).collect::<Vec<_>>().join(" ")
+    };
     let outputs: Vec<Unknown> = interface
         .variables
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, v)| {
-            let mut deps: Vec<usize> = v.dependencies.iter().map(|d| index(d)).collect();
-            deps.sort_unstable();
-            let text = deps.iter().map(usize::to_string).collect::<Vec<_>>().join(" ");
-            Unknown { index: i + 1, dependencies: Some(text) }
-        })
+        .map(|(i, v)| Unknown { index: i + 1, dependencies: Some(known(v)) })
         .collect();
-    // Derivatives depend on the states and inputs (no dependencies attribute: on all of them).
+    // Derivatives depend on the states and inputs: as measured for a linear model, otherwise on all
+    // of them (no dependencies attribute).
     let derivatives: Vec<Unknown> = interface
         .variables
         .iter()
         .enumerate()
         .filter(|(_, v)| v.derivative_of.is_some())
-        .map(|(i, _)| Unknown { index: i + 1, dependencies: None })
+        .map(|(i, v)| Unknown {
+            index: i + 1,
+            dependencies: v.state_dependencies.is_some().then(|| known(v)),
+        })
         .collect();
-    let states: Vec<usize> = interface.variables.iter().filter_map(|v| v.derivative_of).collect();
     // Outputs, calculated parameters, states and derivatives, all with initial="calculated", by index.
     let initial: Vec<Unknown> = interface
         .variables

@@ -76,8 +76,11 @@ impl Interface {
             }
             for input in &var.dependencies {
                 let ok = self.variables.iter().any(|v| v.name == *input && v.causality == Causality::Input);
-                if var.causality != Causality::Output || !ok {
-                    return Err(format!("{context}: dependency {input} is not an input of an output"));
+                let unknown = var.causality == Causality::Output || var.derivative_of.is_some();
+                if !unknown || !ok {
+                    return Err(format!(
+                        "{context}: dependency {input} is not an input of an output or a derivative"
+                    ));
                 }
             }
         }

@@ -33,10 +33,12 @@ pub trait Model: Default + Clone + Send + 'static {
     const STATES: usize;
     /// The continuous states in the order of `x`, as Model Exchange exposes them (one per state).
     const STATE_VARIABLES: &'static [StateVariable] = &[];
-    /// Whether `discrete_update` acts at every tick of the substep clock (k * solver_max_step: wheel
-    /// lock, shift requests, standstill) and not only at the breakpoints. In Model Exchange the ticks
-    /// are then time events, so both interfaces take the same discrete decisions.
-    const DISCRETE_ON_CLOCK: bool = false;
+    /// The derivatives are affine in the states and inputs, and the outputs too (the linear ride
+    /// models): one perturbation of each state and input then shows exactly which of them each
+    /// derivative and output depends on, and the FMI layer lists just those in <ModelStructure>.
+    /// Otherwise every derivative is declared to depend on every state and input, and every output
+    /// on every state (and on the inputs its variable declares).
+    const LINEAR: bool = false;
     /// Number of event indicators `event_indicators` writes.
     const EVENT_INDICATORS: usize = 0;
     /// Default of the `solver_max_step` parameter [s].
@@ -85,7 +87,9 @@ pub trait Model: Default + Clone + Send + 'static {
     /// clock resolution, Model Exchange exposes z to the importer's root finder, and both then call
     /// `discrete_update`. So every decision `discrete_update` takes outside the breakpoints must
     /// change the sign of an indicator when its condition changes; the indicators may jump when the
-    /// discrete state changes, and with inputs.
+    /// discrete state changes, and with inputs. Where an indicator is exactly 0 the decision must be
+    /// the one of z <= 0 (FMI 2.0: events switch between the domains z > 0 and z <= 0), since a root
+    /// finder may stop exactly there.
     fn event_indicators(&self, _t: f64, _x: &[f64], _z: &mut [f64]) {}
 
     /// dx/dt at time `t` [s], with inputs held at their current values.
@@ -99,9 +103,9 @@ pub trait Model: Default + Clone + Send + 'static {
     /// iteration's warm start. Never a discrete decision: those belong in `discrete_update`.
     fn completed_step(&mut self, _t: f64, _x: &[f64]) {}
 
-    /// Discrete logic at an instant: every breakpoint, every sign change of an event indicator, and
-    /// every tick of the substep clock if `DISCRETE_ON_CLOCK` (gear shift, valve, publishing a
-    /// controller's commands). It may run more than once at an instant and must then decide the same. In Co-Simulation
+    /// Discrete logic at an instant: every breakpoint (a sample instant, the end of a shift delay) and
+    /// every sign change of an event indicator (a wheel locking, a shift request). It may run more
+    /// than once at an instant and must then decide the same. In Co-Simulation
     /// it runs at the end of the substep that reaches the instant, so outputs there show its result.
     fn discrete_update(&mut self, _t: f64, _x: &mut [f64]) {}
 
@@ -242,6 +246,9 @@ pub struct VariableSpec {
     pub derivative_of: Option<usize>,
     /// Typical magnitude of a continuous state, if not 1 (the XML's `nominal`).
     pub nominal: Option<f64>,
+    /// For an output or a derivative: the continuous states it depends on (value references of the
+    /// state variables), where known exactly (`Model::LINEAR`); None: every state.
+    pub state_dependencies: Option<Vec<usize>>,
 }
 
 impl VariableSpec {
@@ -363,6 +370,7 @@ impl<D: 'static> Variable<D> {
             dependencies: Vec::new(),
             derivative_of: None,
             nominal: None,
+            state_dependencies: None,
         };
         Variable { spec, access: T::access(Box::new(field)) }
     }

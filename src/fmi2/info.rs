@@ -21,8 +21,11 @@ impl<M: Model> ModelInfo<M> {
         let mut variables: Vec<Variable<Snapshot<M>>> =
             M::variables().into_iter().map(|v| v.lift(Snapshot::model_mut)).collect();
         variables.extend(Snapshot::<M>::framework_variables());
-        let states = state_variables::<M>(&mut variables);
+        let (states, state_references) = state_variables::<M>(&mut variables);
         variables.extend(states);
+        if M::LINEAR {
+            super::structure::measure::<M>(&mut variables, &state_references);
+        }
         let (specs, access) = variables.into_iter().map(|v| (v.spec, v.access)).unzip();
         let interface = Interface {
             identifier: M::IDENTIFIER,
@@ -105,8 +108,10 @@ fn real_slots<M: Model>(info: &ModelInfo<M>) -> Vec<RealSlot> {
 
 /// The variables Model Exchange needs beyond the table: a local for each state the table does not
 /// already hold under the state's name, then the derivative `der(name)` of every state. Each state
-/// variable gets the state's nominal.
-fn state_variables<M: Model>(table: &mut [Variable<Snapshot<M>>]) -> Vec<Variable<Snapshot<M>>> {
+/// variable gets the state's nominal. Also returns the value references of the state variables.
+fn state_variables<M: Model>(
+    table: &mut [Variable<Snapshot<M>>],
+) -> (Vec<Variable<Snapshot<M>>>, Vec<usize>) {
     let mut added = Vec::new();
     let mut references = Vec::new();
     let nominal = |state: &StateVariable| (state.nominal != 1.0).then_some(state.nominal);
@@ -126,14 +131,14 @@ fn state_variables<M: Model>(table: &mut [Variable<Snapshot<M>>]) -> Vec<Variabl
             }
         }
     }
-    for (i, (state, vr)) in M::STATE_VARIABLES.iter().zip(references).enumerate() {
+    for (i, (state, &vr)) in M::STATE_VARIABLES.iter().zip(&references).enumerate() {
         let mut derivative = Variable::local(state.derivative_name, move |s: &mut Snapshot<M>| &mut s.dx[i])
             .unit(state.derivative_unit)
             .describe(state.derivative_description);
         derivative.spec.derivative_of = Some(vr);
         added.push(derivative);
     }
-    added
+    (added, references)
 }
 
 /// A model's [`ModelInfo`] shared by its live instances: built by the first, freed with the last, so

@@ -103,6 +103,14 @@ impl<M: Model> Snapshot<M> {
 
     /// The state right after fmi2Instantiate: every variable at its start value.
     pub(super) fn at_start(info: &ModelInfo<M>) -> Self {
+        Self::with_starts(info.interface.variables.iter().zip(&info.access))
+    }
+
+    /// Every variable of `table` at its start value.
+    pub(super) fn with_starts<'a>(table: impl Iterator<Item = (&'a VariableSpec, &'a Access<Self>)>) -> Self
+    where
+        M: 'a,
+    {
         let mut snapshot = Snapshot {
             model: M::default(),
             x: vec![0.0; M::STATES],
@@ -116,7 +124,7 @@ impl<M: Model> Snapshot<M> {
             discrete_time: 0.0,
             dx: vec![0.0; M::STATES],
         };
-        for (spec, access) in info.interface.variables.iter().zip(&info.access) {
+        for (spec, access) in table {
             write(access, &mut snapshot, &spec.start);
         }
         snapshot
@@ -713,8 +721,7 @@ impl<M: Model> Instance<M> {
 
     /// Integrates from `start` to `end` in substeps that end at every tick of the substep clock, every
     /// model breakpoint, every sign change of an event indicator and at `end`; the model's discrete
-    /// logic runs at the breakpoints and sign changes, and at the ticks if it acts on the clock
-    /// (`Model::DISCRETE_ON_CLOCK`).
+    /// logic runs at the breakpoints and sign changes.
     /// Models without continuous states skip the ticks and only visit their breakpoints.
     fn integrate(&mut self, start: f64, end: f64) -> Outcome {
         self.data_changed();
@@ -728,8 +735,7 @@ impl<M: Model> Instance<M> {
             let breakpoint = self.next_breakpoint(t);
             let instant = tick.min(breakpoint);
             let next = if clock::same_instant(instant, end) || instant > end { end } else { instant };
-            let discrete = clock::same_instant(next, breakpoint)
-                || (M::DISCRETE_ON_CLOCK && clock::same_instant(next, tick));
+            let discrete = clock::same_instant(next, breakpoint);
             if next <= t {
                 return self.fail_at(t, format!("the substep at t = {t} s does not advance the time"));
             }

@@ -2,8 +2,7 @@
 //! takes its discrete decisions in event mode.
 //!
 //! Discrete logic runs at the same instants as in Co-Simulation, by the same rules: at every model
-//! breakpoint (kinks of built-in signals, sample instants, the end of a shift delay) and, for models
-//! whose logic acts on the substep clock, at every tick k * solver_max_step, both time events
+//! breakpoint (kinks of built-in signals, sample instants, the end of a shift delay), a time event
 //! (`nextEventTime`); and wherever an event indicator changes sign (a state event, `events.rs`),
 //! which the importer locates with fmi2GetEventIndicators.
 
@@ -83,15 +82,14 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// Whether the discrete logic acts at `t`: a model breakpoint, or a tick of a clocked model.
+    /// Whether the discrete logic acts at `t` as a time event: a model breakpoint.
     pub(super) fn is_discrete_instant(&self, t: f64) -> bool {
-        self.is_breakpoint(t) || (M::DISCRETE_ON_CLOCK && self.substep_clock().is_tick(t))
+        self.is_breakpoint(t)
     }
 
     /// The first discrete instant after `t`, if there is one.
     fn next_event_time(&self, t: f64) -> Option<f64> {
-        let tick = if M::DISCRETE_ON_CLOCK { self.substep_clock().next_after(t) } else { f64::INFINITY };
-        Some(tick.min(self.next_breakpoint(t))).filter(|next| next.is_finite())
+        Some(self.next_breakpoint(t)).filter(|next| next.is_finite())
     }
 
     pub fn set_time(&mut self, t: f64) -> Outcome {

@@ -42,6 +42,48 @@ def test_declares_both_interfaces(fmu):
         assert der.name == f"der({der.derivative.name})"
 
 
+#: The knowns each derivative of the quarter cars depends on, read off their equations
+#: (vehicle-models.md section 3.1: m z'' = -k (z - z_r) - c (z' - z_r'); section 3.2: the sprung mass
+#: sees the suspension only, the unsprung mass the suspension and the tire k_t (z_u - z_r) +
+#: c_t (z_u' - z_r'), with the tire damping c_t a parameter, 0 by default but not structurally).
+BODY = {"body_displacement", "body_velocity"}
+WHEEL = {"wheel_displacement", "wheel_velocity"}
+ROAD = {"road_height", "road_height_rate"}
+EQUATION_DEPENDENCIES = {
+    "QuarterCar1Dof": {"der(body_displacement)": {"body_velocity"}, "der(body_velocity)": BODY | ROAD},
+    "QuarterCar2Dof": {"der(body_displacement)": {"body_velocity"}, "der(body_velocity)": BODY | WHEEL,
+                       "der(wheel_displacement)": {"wheel_velocity"},
+                       "der(wheel_velocity)": BODY | WHEEL | ROAD},
+}
+
+
+@pytest.mark.parametrize("model", list(EQUATION_DEPENDENCIES))
+def test_derivative_dependencies_follow_the_equations(model):
+    """<Derivatives> of a linear model lists exactly the states and inputs of its equations."""
+    md = _md(fh.fmu_of(model))
+    declared = {u.variable.name: {d.name for d in u.dependencies} for u in md.derivatives}
+    assert declared == EQUATION_DEPENDENCIES[model]
+
+
+@pytest.mark.parametrize("fmu", FMUS, ids=IDS)
+def test_outputs_depend_on_the_states_for_model_exchange(fmu):
+    """FMI 2.0 section 2.2.8: in Model Exchange an output depends on inputs and continuous states.
+    Each output lists the states it depends on (all of them, unless the model is linear and they
+    were found exactly) and no knowns other than states and inputs; the derivatives of a nonlinear
+    model declare no dependencies (they depend on every state and input)."""
+    md = _md(fmu)
+    states = {v.derivative.name for v in md.modelVariables if v.derivative is not None}
+    linear = all(u.dependencies is not None for u in md.derivatives) and md.derivatives
+    for unknown in md.outputs:
+        names = {d.name for d in unknown.dependencies}
+        kinds = {d.causality for d in unknown.dependencies if d.name not in states}
+        assert kinds <= {"input"}, (unknown.variable.name, kinds)
+        if not linear:
+            assert states <= names, (unknown.variable.name, states - names)
+    if not linear:
+        assert all(u.dependencies is None for u in md.derivatives)
+
+
 @pytest.mark.parametrize("solver", ["CVode", "Euler"])
 @pytest.mark.parametrize("fmu", FMUS, ids=IDS)
 def test_default_experiment_in_model_exchange(fmu, solver):

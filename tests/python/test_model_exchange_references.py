@@ -189,7 +189,9 @@ EVENT_MODELS = {
 }
 
 #: Discrete outputs that change at state events (an event indicator's sign change), not on a clock.
-STATE_EVENT_OUTPUTS = {"Longitudinal2Dof": {"vehicle_stopped"}, "Vehicle7Dof": {"vehicle_stopped"}}
+#: A gear changes shift_delay after the state event at which the schedule asked for it.
+STATE_EVENT_OUTPUTS = {"Longitudinal2Dof": {"vehicle_stopped"}, "Vehicle7Dof": {"vehicle_stopped"},
+                       "Powertrain": {"gear"}, "AccVehicle": {"gear"}}
 
 #: Parameters that are periods (or rates) of a clock on which a model takes discrete decisions.
 CLOCK_PERIODS = {"solver_max_step": lambda v: v, "abs_sample_time": lambda v: v,

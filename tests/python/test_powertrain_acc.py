@@ -105,10 +105,11 @@ def test_throttle_step_matches_scipy_transcription():
     """Default experiment (throttle step to 60 % at t = 0, 30 s) vs the scipy transcription of the
     benchmark in US units (reference/powertrain_acc.py), sampled every 1 ms.
 
-    The FMU checks the shift condition at the end of every substep (1 ms), so it may start the
-    0.08 s wait up to one substep after the exact crossing: each shift time must lie within
-    [t_ref, t_ref + 1 ms] (plus 0.3 ms for the speed offset below).  Vehicle speed and engine speed
-    are compared with the band between the reference at t and at t - 1 ms (the possible lag).
+    The FMU locates the crossing of each shift speed as a state event and starts the 0.08 s wait
+    there, as the reference does: each shift time must lie within offset = speed_tol / a of the
+    reference's, a the reference's acceleration at the crossing (the speed offset below moves the
+    crossing by that), and the first 1 ms sample in the new gear up to 1 ms later.  Vehicle speed
+    and engine speed are compared with the band of the reference over [t - offset, t + offset].
     Tolerances: rolling resistance fades in through tanh(4 v / 0.1 m/s) in the FMU where the
     reference uses sgn(v); the missing impulse is computed here from the reference trajectory
     (about 7e-4 m/s); the speed tolerance is twice that, the engine-speed tolerance that speed
@@ -116,13 +117,6 @@ def test_throttle_step_matches_scipy_transcription():
     result = powertrain(30.0)
     t = result["time"]
     expected, expected_shifts = ref.simulate_constant_throttle(60.0, 30.0, t)
-    before, _ = ref.simulate_constant_throttle(60.0, 30.0, np.maximum(t - SUBSTEP, 0.0))
-    # Where a shift lies within [t - 1 substep, t], the reference's value at the shift (a kink).
-    kink_times = t.copy()
-    for t_shift, _, _ in expected_shifts:
-        inside = (t - SUBSTEP <= t_shift) & (t_shift <= t)
-        kink_times[inside] = t_shift
-    at_kink, _ = ref.simulate_constant_throttle(60.0, 30.0, kink_times)
     # Impulse of the rolling resistance the FMU's smooth sign leaves out, per unit mass.
     v = expected["mph"] * ref.MPH
     mass = ref.IV * ref.LBF_FT / ref.RPM / ref.FOOT ** 2
@@ -134,19 +128,32 @@ def test_throttle_step_matches_scipy_transcription():
 
     got = shifts(result)
     assert [(a, b) for _, a, b in got] == [(1, 2), (2, 3), (3, 4)]
+    # lag: the first 1 ms sample in the new gear minus the reference's shift: the FMU's shift time
+    # error (at most offset = speed_tol / a) plus up to one sample.
     lag = [g[0] - e[0] for g, e in zip(got, expected_shifts)]
     print("shift lag FMU - reference [ms]:", np.round(np.array(lag) * 1e3, 3))
+    accel = np.gradient(v, t)
+    offset = [speed_tol / float(np.interp(e[0] - 0.08, t, accel)) for e in expected_shifts]
+    # The FMU may shift up to max(offset) earlier or later than the reference: the band is the
+    # reference over [t - offset, t + offset], including its value at a shift inside that window.
+    off = max(offset)
+    ahead, _ = ref.simulate_constant_throttle(60.0, 30.0, np.minimum(t + off, 30.0))
+    behind, _ = ref.simulate_constant_throttle(60.0, 30.0, np.maximum(t - off, 0.0))
+    kinks = t.copy()
+    for t_shift, _, _ in expected_shifts:
+        kinks[(t - off <= t_shift) & (t_shift <= t + off)] = t_shift
+    at_kinks, _ = ref.simulate_constant_throttle(60.0, 30.0, kinks)
     dev_v = _band_deviation(result["vehicle_speed"], t,
-                            [v, before["mph"] * ref.MPH, at_kink["mph"] * ref.MPH])
+                            [v] + [r["mph"] * ref.MPH for r in (ahead, behind, at_kinks)])
     dev_n = _band_deviation(result["engine_speed"] / ref.RPM, t,
-                            [expected["rpm"], before["rpm"], at_kink["rpm"]])
+                            [expected["rpm"]] + [r["rpm"] for r in (ahead, behind, at_kinks)])
     fh.record_deviation("test_throttle_step_matches_scipy_transcription shift lag",
-                        max(lag), SUBSTEP + 0.3e-3, "s, FMU after the exact crossing + delay")
+                        max(lag), SUBSTEP + max(offset), "s, FMU vs the exact crossing + delay")
     fh.record_deviation("test_throttle_step_matches_scipy_transcription vehicle_speed",
                         float(dev_v.max()), speed_tol, "m/s")
     fh.record_deviation("test_throttle_step_matches_scipy_transcription engine_speed",
                         float(dev_n.max()), rpm_tol, "rpm")
-    assert all(-1e-9 <= x <= SUBSTEP + 0.3e-3 for x in lag), lag
+    assert all(-dt <= x <= SUBSTEP + dt for x, dt in zip(lag, offset)), (lag, offset)
     assert dev_v.max() <= speed_tol
     assert dev_n.max() <= rpm_tol
 

@@ -122,9 +122,11 @@ impl AccController {
 
     /// For a model that measures the vehicle itself (AccVehicle), at an instant `t` [s] with the
     /// measurement taken from its states: at a sample instant, publishes the commands of the previous
-    /// sample and takes the new one.
+    /// sample and takes the new one; once per sample instant (the discrete logic may run again at
+    /// an instant, for a state event within the clock resolution of it).
     pub fn sample_with(&mut self, t: f64, measure: impl FnOnce() -> Measurement) {
-        if self.clock().is_tick(t) {
+        let clock = self.clock();
+        if clock.is_tick(t) && clock.count(t) > i64::from(self.last_sample) {
             self.release();
             self.measurement = measure();
             self.sample(t);

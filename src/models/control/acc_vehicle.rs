@@ -156,14 +156,15 @@ impl Model for AccVehicle {
         "Adaptive cruise control closed loop: AccController driving the Powertrain vehicle behind a leader";
     const DOCUMENTATION: &'static str = "The closed loop of the book's chapter 10 (Figs 10.17-10.28): the AccController (see its FMU) commands throttle and brake of the Powertrain vehicle (see its FMU: engine map, torque converter, 4-speed automatic, road load, brakes), which follows a leader vehicle. Both parts are the same code as their FMUs; the controller measures the ego speed, the gap and the leader's speed and presence from the states at its sample instants, and the Powertrain's throttle and brake are its published commands.
 
-Leader: a point that starts initial_gap ahead of the ego's front and moves at the leader speed; the gap is its position minus the distance the ego has travelled. Once the leader has left the lane (leader_in_lane false) there is no target: the gap output then holds the gap at the instant the leader left (at cut_out_time in the cut_out scenario; with leader_present from the input, at the last substep tick with the leader present), instead of following a car in the next lane that the ego passes; the controller ignores the gap then. With leader_scenario = cut_out (default) the leader drives at leader_scenario_speed plus the leader_speed input and leaves the lane at cut_out_time; with external the leader_speed and leader_present inputs alone drive it.
+Leader: a point that starts initial_gap ahead of the ego's front and moves at the leader speed; the gap is its position minus the distance the ego has travelled. Once the leader has left the lane (leader_in_lane false) there is no target: the gap output then holds the gap at the instant the leader left (at cut_out_time in the cut_out scenario; with leader_present from the input, at the last controller sample or shift with the leader present), instead of following a car in the next lane that the ego passes; the controller ignores the gap then. With leader_scenario = cut_out (default) the leader drives at leader_scenario_speed plus the leader_speed input and leaves the lane at cut_out_time; with external the leader_speed and leader_present inputs alone drive it.
 
 Default experiment, like Fig 10.28: the ego cruises at the set speed of 70 km/h (initial_speed, starting in the gear the schedule selects) and comes up on a leader 100 m ahead driving 50 km/h; it closes in, switches to gap control and follows at the desired gap 5 m + 1.5 s times 50 km/h; at 40 s the leader leaves the lane and the ego accelerates back to 70 km/h in speed control.
 
 Timing: the controller samples every 1/controller_rate seconds and publishes each sample's commands at the next sample (logical execution time). A co-simulation of the AccController and Powertrain FMUs whose communication step divides the controller period therefore computes the same closed loop as this FMU (scripts/examples/acc_cosim.py).";
     const PARAMETER_SOURCE: &'static str = "Powertrain: MathWorks sldemo_autotrans / ARCH-COMP AT benchmark (see the Powertrain FMU). Controller: see the AccController FMU. Scenario after the book's Fig 10.28 (the book's own numbers are not public): set speed 70 km/h, leader at 50 km/h starting 100 m ahead, cut-out at 40 s.";
     const STATES: usize = POWERTRAIN_STATES + 1;
-    const DISCRETE_ON_CLOCK: bool = true;
+    /// The powertrain's: engine-speed limits, shift schedule.
+    const EVENT_INDICATORS: usize = 2;
     const STATE_VARIABLES: &'static [StateVariable] =
         &join_states::<{ POWERTRAIN_STATES + 1 }>(&[&POWERTRAIN_STATE_VARIABLES, &[LEADER_POSITION_STATE]]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 60.0, step_size: 0.02 };
@@ -183,7 +184,8 @@ Timing: the controller samples every 1/controller_rate seconds and publishes eac
                 .describe("A leader is in the ego's lane (the leader_present input, and the cut_out scenario has not yet taken it out): gap, leader_speed_total and gap control refer to it only then"),
             Variable::local("held_gap", |m: &mut Self| &mut m.held_gap)
                 .unit("m")
-                .describe("Gap when the leader left the lane (at cut_out_time, or the last substep tick with leader_present), reported as gap while there is no leader (discrete state)"),
+                .discrete()
+                .describe("Gap when the leader left the lane (at cut_out_time, or at the last discrete instant with leader_present: a controller sample, a shift), reported as gap while there is no leader (discrete state)"),
         ]);
         keep_input_dependencies(&mut variables);
         set_start(&mut variables, "initial_speed", Value::Real(70.0 / 3.6));
@@ -226,6 +228,10 @@ Timing: the controller samples every 1/controller_rate seconds and publishes eac
         dx[LEADER_POSITION] = self.leader.speed();
     }
 
+    fn event_indicators(&self, _t: f64, x: &[f64], z: &mut [f64]) {
+        self.powertrain.indicators(&x[..POWERTRAIN_STATES], self.pedals(), z);
+    }
+
     fn outputs(&mut self, t: f64, x: &[f64]) {
         self.powertrain.record(&x[..POWERTRAIN_STATES], self.pedals());
         self.leader_in_lane = self.leader.present(t);
@@ -233,7 +239,9 @@ Timing: the controller samples every 1/controller_rate seconds and publishes eac
         self.leader.speed_total = self.leader.speed();
     }
 
-    /// The gearbox acts on the commands of the ending substep, then the controller publishes and samples.
+    /// The gearbox acts on the commands held before the instant, then the controller publishes and
+    /// samples, and the gearbox acts again on the commands it published (as a Powertrain FMU does at
+    /// the start of the step with the new commands as inputs).
     fn discrete_update(&mut self, t: f64, x: &mut [f64]) {
         let pedals = self.pedals();
         self.powertrain.shift(t, &mut x[..POWERTRAIN_STATES], pedals);
@@ -251,5 +259,9 @@ Timing: the controller samples every 1/controller_rate seconds and publishes eac
             leader_present: present,
         };
         self.controller.sample_with(t, measure);
+        let published = self.pedals();
+        if published != pedals {
+            self.powertrain.shift(t, &mut x[..POWERTRAIN_STATES], published);
+        }
     }
 }

@@ -103,7 +103,7 @@ struct Balance {
     /// Wheel torque except the brake [N m].
     free_torque: f64,
     /// How far the brake and the tire are from failing to hold the vehicle at rest against drive
-    /// torque, grade and wind [N m, N]: ≥ 0 exactly when they hold it.
+    /// torque, grade and wind [N m, N]: > 0 exactly when they hold it.
     hold_margin: f64,
     held_at_rest: bool,
 }
@@ -133,7 +133,7 @@ impl Longitudinal2Dof {
             brake,
             free_torque: self.drive_torque - r * forces.longitudinal + r * forces.rolling_resistance,
             hold_margin,
-            held_at_rest: hold_margin >= 0.0,
+            held_at_rest: hold_margin > 0.0,
         }
     }
 

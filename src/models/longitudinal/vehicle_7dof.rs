@@ -456,7 +456,7 @@ impl Vehicle7Dof {
 
     /// Every brake holds its wheel at rest against its drive torque (at rest the tires carry no force).
     fn held_at_rest(&self, t: f64) -> bool {
-        self.hold_margin(t) >= 0.0
+        self.hold_margin(t) > 0.0
     }
 
     /// The smallest margin by which a brake holds its wheel at rest, brake − |drive| [N m].

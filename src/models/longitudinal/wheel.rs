@@ -38,8 +38,9 @@ impl WheelBrake {
     }
 
     /// Event indicator: while the wheel is at rest the brake's margin T_b − |T_free| [N m] (it breaks
-    /// away below 0), with (T_free, T_b) from `torques`, called only then; while it turns, ω [rad/s]
-    /// in its direction of spin (it reaches rest at 0).
+    /// away at 0 or below), with (T_free, T_b) from `torques`, called only then; while it turns, ω
+    /// [rad/s] in its direction of spin (it reaches rest at 0). Every indicator here switches where it
+    /// reaches 0 from above (FMI 2.0's domains z > 0 and z <= 0), and the decisions follow that rule.
     pub fn indicator(&self, omega: f64, torques: impl FnOnce() -> (f64, f64)) -> f64 {
         if self.at_rest(omega) {
             let (free_torque, brake_torque) = torques();
@@ -70,7 +71,8 @@ impl WheelBrake {
     /// releases a locked wheel the brake no longer holds; a wheel that reached zero but cannot be held
     /// restarts from exactly 0 in the direction of the other torques. May set `omega` to exactly 0.
     pub fn update(&mut self, omega: &mut f64, free_torque: f64, brake_torque: f64) {
-        let can_hold = free_torque.abs() <= brake_torque;
+        // Strict, as the indicator's crossing: a margin of exactly 0 no longer holds.
+        let can_hold = free_torque.abs() < brake_torque;
         if self.locked || (self.direction == 0 && *omega == 0.0) {
             // At rest when the substep began: stays held, or has broken away (the substep let it move).
             if can_hold {
@@ -183,7 +185,7 @@ impl Standstill {
     /// Event indicator: while moving, the largest of the speeds `speeds` [m/s] above the stop speed for
     /// the low-speed threshold `low_speed` and the holding deficit −`hold_margin` (the vehicle comes to
     /// rest where it turns negative); at rest `hold_margin` (it starts where that turns negative).
-    /// `hold_margin` is ≥ 0 exactly when the vehicle can be held at rest.
+    /// `hold_margin` is > 0 exactly when the vehicle can be held at rest.
     pub fn indicator(&self, speeds: &[f64], low_speed: f64, hold_margin: f64) -> f64 {
         if self.stopped {
             hold_margin
@@ -202,7 +204,7 @@ impl Standstill {
 
     /// Whether a speed [m/s] is below the stop speed for the low-speed threshold `low_speed` [m/s].
     pub fn slow(speed: f64, low_speed: f64) -> bool {
-        speed.abs() < STOP_SPEED_FRACTION * low_speed
+        speed.abs() <= STOP_SPEED_FRACTION * low_speed
     }
 
     /// d/dt of the trip states at `speed` [m/s] while `braking`, `at_rest` when held at rest.

@@ -139,9 +139,9 @@ impl Tables {
 
     /// The shift the schedule asks for in `gear` at `speed` [m/s] and `throttle` [1]: +1, −1 or 0.
     pub fn shift_request(&self, gear: usize, speed: f64, throttle: f64) -> i32 {
-        if speed > self.upshift_speed(gear, throttle) {
+        if speed >= self.upshift_speed(gear, throttle) {
             1
-        } else if speed < self.downshift_speed(gear, throttle) {
+        } else if speed <= self.downshift_speed(gear, throttle) {
             -1
         } else {
             0
@@ -178,8 +178,8 @@ impl ShiftState {
 
     /// Advances the shift logic at time `t` [s] (the Stateflow chart of sldemo_autotrans): a shift
     /// happens once the schedule has asked for it without interruption for `delay` [s]; after a shift
-    /// the thresholds of the new gear apply. `t` is an exact instant of the model's clock (a substep
-    /// tick or the due time, which the model reports as a breakpoint), so the due time
+    /// the thresholds of the new gear apply. `t` is an exact instant of the model (the located
+    /// crossing of a threshold, or the due time, which the model reports as a breakpoint), so the due time
     /// requested_at + delay is computed once from the exact request instant, never accumulated, and
     /// "reached" is decided by `clock::same_instant`.
     pub fn update(&mut self, t: f64, request: i32, delay: f64) {

@@ -94,6 +94,9 @@ pub struct Powertrain {
     rolling_resistance: RollingResistance,
     /// The gearbox's discrete state (table locals, so FMU state save/restore captures it).
     shift: ShiftState,
+    /// The engine speed held at a limit (discrete state): 1 at max_engine_speed, -1 at
+    /// min_engine_speed, 0 free.
+    engine_limit: i32,
     /// Inputs: accelerator pedal and brake pedal [1], road grade [rad] (uphill positive).
     throttle: f64,
     brake: f64,
@@ -184,16 +187,48 @@ impl Powertrain {
         engine_speed.max(self.min_engine_speed).min(self.max_engine_speed)
     }
 
-    /// The engine speed's rate [rad/s²]; zero at a speed limit while the torques push beyond it.
+    /// The rate [rad/s²] the engine and impeller torques give the engine speed.
+    fn engine_torque_rate(&self, op: &Outputs) -> f64 {
+        (op.engine_torque - op.impeller_torque) / self.engine_inertia
+    }
+
+    /// The engine speed's rate [rad/s²]: zero while held at a speed limit.
     fn engine_acceleration(&self, op: &Outputs) -> f64 {
-        let rate = (op.engine_torque - op.impeller_torque) / self.engine_inertia;
-        let held = (op.engine_speed >= self.max_engine_speed && rate > 0.0)
-            || (op.engine_speed <= self.min_engine_speed && rate < 0.0);
-        if held {
-            0.0
+        if self.engine_limit == 0 {
+            self.engine_torque_rate(op)
         } else {
-            rate
+            0.0
         }
+    }
+
+    /// Keeps the engine speed within its limits and holds it at the limit it has reached while the
+    /// torques push it further.
+    fn hold_engine_speed(&mut self, x: &mut [f64], pedals: Pedals) {
+        x[ENGINE_SPEED] = self.engine_speed_within_limits(x[ENGINE_SPEED]);
+        let rate = self.engine_torque_rate(&self.operating_point(x, pedals));
+        self.engine_limit = if x[ENGINE_SPEED] >= self.max_engine_speed && rate > 0.0 {
+            1
+        } else if x[ENGINE_SPEED] <= self.min_engine_speed && rate < 0.0 {
+            -1
+        } else {
+            0
+        };
+    }
+
+    /// The event indicators in state `x` with the pedals at `pedals`: [engine-speed limits, shift
+    /// schedule]. The first reaches 0 where the free engine speed reaches a limit, and turns negative
+    /// where the torques of an engine held at a limit turn back; the second is the distance of the
+    /// vehicle speed to the engaged gear's up- and downshift speeds, negative while the schedule asks
+    /// for a shift.
+    pub fn indicators(&self, x: &[f64], pedals: Pedals, z: &mut [f64]) {
+        let engine_speed = x[ENGINE_SPEED];
+        z[0] = match self.engine_limit {
+            0 => (self.max_engine_speed - engine_speed).min(engine_speed - self.min_engine_speed),
+            limit => f64::from(limit) * self.engine_torque_rate(&self.operating_point(x, pedals)),
+        };
+        let (gear, speed) = (self.shift.gear(), x[VEHICLE_SPEED]);
+        z[1] = (self.tables.upshift_speed(gear, pedals.throttle) - speed)
+            .min(speed - self.tables.downshift_speed(gear, pedals.throttle));
     }
 
     fn out(&mut self) -> &mut Outputs {
@@ -213,10 +248,10 @@ impl Powertrain {
         self.out = self.operating_point(x, pedals);
     }
 
-    /// The discrete part at the end of a substep at time `t` [s]: the engine-speed limits and the
-    /// shift logic at the throttle of `pedals`.
+    /// The discrete part at an instant `t` [s] (a breakpoint or a sign change of an event
+    /// indicator): the engine-speed limits and the shift logic at the throttle of `pedals`.
     pub fn shift(&mut self, t: f64, x: &mut [f64], pedals: Pedals) {
-        x[ENGINE_SPEED] = self.engine_speed_within_limits(x[ENGINE_SPEED]);
+        self.hold_engine_speed(x, pedals);
         let request = self.tables.shift_request(self.shift.gear(), x[VEHICLE_SPEED], pedals.throttle);
         self.shift.update(t, request, self.shift_delay);
     }
@@ -362,8 +397,11 @@ impl Powertrain {
             Variable::local("shift_request", |p: &mut Self| &mut p.shift.request)
                 .describe("Shift the schedule asks for and the gearbox waits out: +1 up, -1 down, 0 none"),
             Variable::local("shift_requested_at", |p: &mut Self| &mut p.shift.requested_at)
+                .discrete()
                 .unit("s")
                 .describe("Time at which shift_request was first asked for"),
+            Variable::local("engine_speed_limit", |p: &mut Self| &mut p.engine_limit)
+                .describe("Engine speed held at a limit (discrete state): 1 at max_engine_speed, -1 at min_engine_speed, 0 free"),
         ];
         variables.into_iter().map(|v| v.lift(outer.clone())).collect()
     }
@@ -411,12 +449,13 @@ Engine: the engine inertia (with the impeller) times the engine's angular accele
 
 Tables: engine torque, capacity factor and torque ratio, and the shift schedules are CSV files in resources/ (engine_torque.csv, torque_converter.csv, upshift_schedule.csv, downshift_schedule.csv), written in the source's US units with the unit of every value in brackets; they are converted to SI when read. Between breakpoints the tables interpolate linearly; beyond them they extrapolate linearly, as Simulink's lookup tables do by default. The string parameters engine_torque_table, torque_converter_table, upshift_table and downshift_table name replacement files in the same format.
 
-Shift logic (the sldemo_autotrans Stateflow chart): out of gear g the gearbox asks to shift up when the vehicle speed exceeds the upshift speed of g at the current throttle and to shift down when it is below the downshift speed; a shift happens once it has been asked for without interruption for shift_delay (0.08 s), then the thresholds of the new gear apply. The request is checked at every tick of the substep clock (the instants k solver_max_step) and at the model's breakpoints; the delay runs from the exact instant of the request, and its end is a breakpoint, so the shift happens exactly then. Because these instants do not depend on the communication points, any communication step that is a multiple of solver_max_step gives the same gear history. The tables are refused unless every upshift speed lies above the downshift speed back into that gear at every throttle (hysteresis), so the gearbox never hunts at a constant speed and throttle. The starting gear follows from the upshift schedule at the initial speed.
+Shift logic (the sldemo_autotrans Stateflow chart): out of gear g the gearbox asks to shift up when the vehicle speed exceeds the upshift speed of g at the current throttle and to shift down when it is below the downshift speed; a shift happens once it has been asked for without interruption for shift_delay (0.08 s), then the thresholds of the new gear apply. The request changes where the vehicle speed crosses a shift speed, a state event (event indicator) located inside the integration step in Co-Simulation (to 1e-12 s) and by the importer's root finder in Model Exchange; the delay runs from that instant, and its end is a breakpoint, so the shift happens exactly then. The engine speed is held at min_engine_speed or max_engine_speed from the instant it reaches one (another state event) until the torques turn back. Because these instants do not depend on the communication points, the gear history does not depend on the communication step. The tables are refused unless every upshift speed lies above the downshift speed back into that gear at every throttle (hysteresis), so the gearbox never hunts at a constant speed and throttle. The starting gear follows from the upshift schedule at the initial speed.
 
 Built-in test: test_throttle (60 %) is added to the throttle input from test_throttle_start (0 s) on: the default experiment is the book's throttle step with the 1-2, 2-3 and 3-4 upshifts. Set test_throttle = 0 when a master drives the throttle.";
     const PARAMETER_SOURCE: &'static str = "MathWorks sldemo_autotrans example = ARCH-COMP AT benchmark (reference sheet section 7.1; tables also in github.com/ismailbennani/zlscheck arch/arch20/models/at): engine map, converter K and TR, shift schedules, gear ratios 2.393/1.450/1.000/0.677, final drive 3.23, Iei = 0.0219914882835559 lbf.ft/(rpm/s), Iv = 12.09414785731247 lbf.ft/(rpm/s) at Rw = 1 ft (as an equivalent mass), load 40 lbf + 0.02 lbf/mph^2 (as f_r, and as c_d A with rho = 1.225 kg/m3 and an assumed frontal area of 2 m2), engine speed 600..6000 rpm starting at 1000 rpm, shift delay 0.08 s. Assumed: max_brake_torque 4000 N.m (about 0.8 g on this vehicle; the benchmark's brake range 0..325 lbf.ft is a test-input range, not a brake capacity).";
     const STATES: usize = POWERTRAIN_STATES;
-    const DISCRETE_ON_CLOCK: bool = true;
+    /// Engine-speed limits, shift schedule.
+    const EVENT_INDICATORS: usize = 2;
     const STATE_VARIABLES: &'static [StateVariable] = &POWERTRAIN_STATE_VARIABLES;
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 30.0, step_size: 0.01 };
     const RESOURCES: &'static [(&'static str, &'static [u8])] = &TABLE_FILES;
@@ -453,10 +492,11 @@ Built-in test: test_throttle (60 %) is added to the throttle input from test_thr
         let speed = self.initial_speed;
         let gear = self.tables.starting_gear(speed, self.driver_pedals(0.0).throttle);
         let engine_speed = self.initial_engine_speed.max(self.turbine_speed(gear, speed));
-        x[ENGINE_SPEED] = self.engine_speed_within_limits(engine_speed);
+        x[ENGINE_SPEED] = engine_speed;
         x[VEHICLE_SPEED] = speed;
         x[DISTANCE] = 0.0;
         self.shift = ShiftState::engaged(gear);
+        self.hold_engine_speed(x, self.driver_pedals(0.0));
     }
 
     /// The end of a pending shift delay, and the built-in throttle step.
@@ -467,6 +507,10 @@ Built-in test: test_throttle (60 %) is added to the throttle input from test_thr
 
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
         self.rates(x, self.driver_pedals(t), dx);
+    }
+
+    fn event_indicators(&self, t: f64, x: &[f64], z: &mut [f64]) {
+        self.indicators(x, self.driver_pedals(t), z);
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {

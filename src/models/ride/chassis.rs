@@ -519,6 +519,9 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
 /// The `Model` methods of a ride model that leave the dynamics to its chassis at `self.$path`.
 macro_rules! chassis_dynamics {
     ($($path:tt)+) => {
+        /// M q'' + C q' + K q = forces linear in the road inputs.
+        const LINEAR: bool = true;
+
         fn next_breakpoint(&self, t: f64) -> Option<f64> {
             self.$($path)+.next_breakpoint(t)
         }

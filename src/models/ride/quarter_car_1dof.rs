@@ -40,6 +40,8 @@ Equation of motion: m times the body acceleration equals minus k times the suspe
 Calculated parameters: the natural frequency sqrt(k/m)/(2 pi) and damping ratio c/(2 sqrt(k m)), from the eigenvalues of the state matrix.";
     const PARAMETER_SOURCE: &'static str = "Body mass 250 kg, spring 20000 N/m and damper 1000 N s/m: the quarter-car set of github.com/betts-jt/Mod_Sim_HalfCar (QuarterCarModel/SetCoefficients.m), without its tire.";
     const STATES: usize = 2;
+    /// Linear springs and dampers, linear in the road input.
+    const LINEAR: bool = true;
     const STATE_VARIABLES: &'static [StateVariable] = &Corner::BODY_STATES;
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 3.0, step_size: 1e-3 };
 

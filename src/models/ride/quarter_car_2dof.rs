@@ -89,6 +89,8 @@ Body: m_s times its acceleration equals the suspension force, minus k_s times th
 The road under the tire is the road_height input plus the built-in test road (a half-sine bump by default; set test_road to external to drive the road from another FMU). Calculated parameters: natural frequency and damping ratio of the body and wheel-hop modes, from the eigenvalues of the 4x4 state matrix.";
     const PARAMETER_SOURCE: &'static str = "m_s = 250 kg, m_u = 20 kg, k_s = 20000 N/m, c_s = 1000 N s/m, k_t = 140000 N/m: the quarter-car set of github.com/betts-jt/Mod_Sim_HalfCar (QuarterCarModel/SetCoefficients.m); tire damping 0 (the set has none).";
     const STATES: usize = 4;
+    /// Linear springs and dampers, linear in the road input.
+    const LINEAR: bool = true;
     const STATE_VARIABLES: &'static [StateVariable] =
         &join_states::<4>(&[&Corner::BODY_STATES, &WHEEL_STATES]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 3.0, step_size: 1e-3 };
