@@ -122,8 +122,13 @@ def test_output_dependencies_exact(fmu):
     outputs = fh.output_names(md)
     assert set(declared) == set(outputs), "ModelStructure/Outputs must list exactly the outputs"
     inputs = [v for v in fh.variables(md, "input") if v.type in ("Real", "Boolean")]
-    non_inputs = {o: d - {v.name for v in inputs} for o, d in declared.items()}
-    assert not any(non_inputs.values()), f"dependencies on non-inputs: {non_inputs}"
+    # FMI 2.0 section 2.2.8: the knowns are the inputs and, for Model Exchange, the continuous states
+    # (test_model_exchange.py checks the states). Here: nothing else, and the inputs exactly.
+    states = {v.derivative.name for v in md.modelVariables if v.derivative is not None}
+    input_names = {v.name for v in fh.variables(md, "input")}
+    others = {o: d - input_names - states for o, d in declared.items()}
+    assert not any(others.values()), f"dependencies on neither inputs nor states: {others}"
+    declared = {o: d & input_names for o, d in declared.items()}
 
     start, stop, step = fh.default_experiment(md)
     n_steps = max(1, int(round(0.25 * (stop - start) / step)))

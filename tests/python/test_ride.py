@@ -110,7 +110,10 @@ def test_outputs_and_dependencies_as_specified(ride_model):
     zeros = np.zeros(mdl.n), np.zeros(len(mdl.corners()))
     expected_outputs = set(mdl.outputs(zeros[0], zeros[0], zeros[1], zeros[1]))
     assert set(fh.output_names(md)) == expected_outputs
-    declared = {u.variable.name: {d.name for d in (u.dependencies or [])} for u in md.outputs}
+    # The inputs among the knowns (the direct feedthrough); the states an output also lists for Model
+    # Exchange (FMI 2.0 section 2.2.8) are checked in test_model_exchange.py.
+    input_names = {v.name for v in fh.variables(md, "input")}
+    declared = {u.variable.name: {d.name for d in (u.dependencies or [])} & input_names for u in md.outputs}
     every = {f"road_height{kind}_{s}" for s, _, _ in mdl.corners() for kind in ("", "_rate")}
     rolls = ride_model in ("RollPlane4Dof", "FullCar7Dof")
     assert rolls == ("roll_moment" in {v.name for v in fh.variables(md, "input")})
