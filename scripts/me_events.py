@@ -3,8 +3,11 @@
 Driver: fmpy's own ME simulation (CVode with fmpy's event handling) on an instance of fmpy's
 FMU2Model whose event calls are counted:
 * time events: fmi2EnterEventMode calls after initialization where the master reached the
-  announced nextEventTime (every one here: the FMUs declare no event indicators, so there are no
-  state events, and fmi2CompletedIntegratorStep never asks for a step event, which is counted too);
+  announced nextEventTime;
+* state events: the other fmi2EnterEventMode calls, where CVode's root finder located a sign
+  change of an event indicator;
+* step events: those fmi2CompletedIntegratorStep asked for (a sign change the root finder did not
+  report, e.g. an indicator that left exactly 0);
 * iterations: fmi2NewDiscreteStates calls, including the event iteration after initialization;
 * changed: events after which valuesOfContinuousStatesChanged was reported (a discrete update
   moved a state: wheel lock, pressure clamp, standstill);
@@ -37,6 +40,9 @@ class FMU2CountingModel(FMU2Model):
         self.initialized = False
         self.events = 0
         self.step_events = 0
+        self.state_events = 0
+        self.next_time = None
+        self.step_pending = False
         self.iterations = 0
         self.changed = 0
         self.last_time = 0.0
@@ -54,6 +60,9 @@ class FMU2CountingModel(FMU2Model):
     def enterEventMode(self):
         if self.initialized:
             self.events += 1
+            timed = self.next_time is not None and abs(self.last_time - self.next_time) <= 1e-9 * max(1.0, abs(self.next_time))
+            self.state_events += not timed and not self.step_pending
+            self.step_pending = False
             if len(self.instants) < 4:
                 self.instants.append(self.last_time)
         return super().enterEventMode()
@@ -62,11 +71,13 @@ class FMU2CountingModel(FMU2Model):
         info = super().newDiscreteStates()
         self.iterations += 1
         self.changed += bool(info[3])
+        self.next_time = info[5] if info[4] else None
         return info
 
     def completedIntegratorStep(self, noSetFMUStatePriorToCurrentPoint=True):
         enter, terminate = super().completedIntegratorStep(noSetFMUStatePriorToCurrentPoint)
         self.step_events += bool(enter)
+        self.step_pending = bool(enter)
         return enter, terminate
 
 
@@ -98,7 +109,8 @@ def count(path, tolerance):
         "stop": float(md.defaultExperiment.stopTime),
         "states": md.numberOfContinuousStates,
         "indicators": md.numberOfEventIndicators,
-        "time events": fmu.events - fmu.step_events,
+        "time events": fmu.events - fmu.step_events - fmu.state_events,
+        "state events": fmu.state_events,
         "step events": fmu.step_events,
         "iterations": fmu.iterations,
         "changed": fmu.changed,
@@ -115,7 +127,7 @@ def main():
     parser.add_argument("--tolerance", default=1e-8, type=float, help="CVode relative tolerance")
     args = parser.parse_args()
     paths = [args.dist / f"{m}.fmu" for m in args.models] or sorted(args.dist.glob("*.fmu"))
-    columns = ["model", "stop", "states", "indicators", "time events", "step events", "iterations",
+    columns = ["model", "stop", "states", "indicators", "time events", "state events", "step events", "iterations",
                "changed", "collapses", "seconds", "first"]
     print(" | ".join(columns))
     print(" | ".join("---" for _ in columns))
