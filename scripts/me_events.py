@@ -4,10 +4,10 @@ Driver: fmpy's own ME simulation (CVode with fmpy's event handling) on an instan
 FMU2Model whose event calls are counted:
 * time events: fmi2EnterEventMode calls after initialization where the master reached the
   announced nextEventTime;
-* state events: the other fmi2EnterEventMode calls, where CVode's root finder located a sign
-  change of an event indicator;
-* step events: those fmi2CompletedIntegratorStep asked for (a sign change the root finder did not
-  report, e.g. an indicator that left exactly 0);
+* state events: the other fmi2EnterEventMode calls, at a sign change of an event indicator that
+  CVode's root finder located or fmi2CompletedIntegratorStep reported;
+* step requests: the fmi2CompletedIntegratorStep calls that asked for event mode (fmpy calls it at
+  a located root too, so these overlap the state events);
 * iterations: fmi2NewDiscreteStates calls, including the event iteration after initialization;
 * changed: events after which valuesOfContinuousStatesChanged was reported (a discrete update
   moved a state: wheel lock, pressure clamp, standstill);
@@ -40,9 +40,8 @@ class FMU2CountingModel(FMU2Model):
         self.initialized = False
         self.events = 0
         self.step_events = 0
-        self.state_events = 0
+        self.timed = 0
         self.next_time = None
-        self.step_pending = False
         self.iterations = 0
         self.changed = 0
         self.last_time = 0.0
@@ -60,9 +59,8 @@ class FMU2CountingModel(FMU2Model):
     def enterEventMode(self):
         if self.initialized:
             self.events += 1
-            timed = self.next_time is not None and abs(self.last_time - self.next_time) <= 1e-9 * max(1.0, abs(self.next_time))
-            self.state_events += not timed and not self.step_pending
-            self.step_pending = False
+            self.timed += self.next_time is not None and abs(self.last_time - self.next_time) <= 1e-9 * max(
+                1.0, abs(self.next_time))
             if len(self.instants) < 4:
                 self.instants.append(self.last_time)
         return super().enterEventMode()
@@ -77,7 +75,6 @@ class FMU2CountingModel(FMU2Model):
     def completedIntegratorStep(self, noSetFMUStatePriorToCurrentPoint=True):
         enter, terminate = super().completedIntegratorStep(noSetFMUStatePriorToCurrentPoint)
         self.step_events += bool(enter)
-        self.step_pending = bool(enter)
         return enter, terminate
 
 
@@ -109,9 +106,9 @@ def count(path, tolerance):
         "stop": float(md.defaultExperiment.stopTime),
         "states": md.numberOfContinuousStates,
         "indicators": md.numberOfEventIndicators,
-        "time events": fmu.events - fmu.step_events - fmu.state_events,
-        "state events": fmu.state_events,
-        "step events": fmu.step_events,
+        "time events": fmu.timed,
+        "state events": fmu.events - fmu.timed,
+        "step requests": fmu.step_events,
         "iterations": fmu.iterations,
         "changed": fmu.changed,
         "collapses": collapses,
@@ -127,7 +124,7 @@ def main():
     parser.add_argument("--tolerance", default=1e-8, type=float, help="CVode relative tolerance")
     args = parser.parse_args()
     paths = [args.dist / f"{m}.fmu" for m in args.models] or sorted(args.dist.glob("*.fmu"))
-    columns = ["model", "stop", "states", "indicators", "time events", "state events", "step events", "iterations",
+    columns = ["model", "stop", "states", "indicators", "time events", "state events", "step requests", "iterations",
                "changed", "collapses", "seconds", "first"]
     print(" | ".join(columns))
     print(" | ".join("---" for _ in columns))

@@ -237,7 +237,7 @@ def test_model_exchange_agrees_with_cosimulation_across_events(request, name):
       standstill are state events, located by CVode's root finder in ME and by bisection inside
       the dopri5 step in CS; their vehicle_stopped changes at a state event, not on a clock. Their
       other discrete decisions (the ABS valve) are on a clock. Longitudinal2Dof: 1e-4 (measured
-      3.2e-5, the tire force just before standstill, where the slip amplifies the difference).
+      2.9e-6, the tire force just before standstill, where the slip amplifies the difference).
       Before the limits were events, dopri5 could not pass the pressure rate's jump at all and
       the RK4 run differed by 7.5e-3."""
     stop, cs_values, tol = EVENT_MODELS[name]
