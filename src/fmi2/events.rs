@@ -37,7 +37,22 @@ impl<M: Model> Instance<M> {
 
     /// Remembers the indicators at `t` as the reference for the next sign change.
     pub(super) fn remember_indicators(&mut self, t: f64) {
-        self.data.model.event_indicators(t, &self.data.x, &mut self.indicators);
+        if M::EVENT_INDICATORS > 0 {
+            self.data.model.event_indicators(t, &self.data.x, &mut self.indicators);
+        }
+    }
+
+    /// The model's discrete logic at the instant `t` (a breakpoint or a sign change), in both
+    /// interfaces: `discrete_update`, then, at a breakpoint whose inputs are set (`sample`),
+    /// `sample_inputs`; the indicators just after `t` become the reference for the next change.
+    pub(super) fn discrete_logic(&mut self, t: f64, sample: bool) {
+        self.data.model.discrete_update(t, &mut self.data.x);
+        if sample {
+            self.data.model.sample_inputs(t);
+        }
+        self.data.discrete_time = t;
+        self.data_changed();
+        self.remember_indicators(t.next_up());
     }
 
     /// Whether an indicator at `t` has a sign other than the remembered one.
@@ -52,12 +67,9 @@ impl<M: Model> Instance<M> {
     /// Runs the discrete logic at `t` if inputs set since the last step changed an indicator's sign.
     pub(super) fn input_event(&mut self, t: f64) {
         if self.indicators_crossed(t.next_up()) {
-            self.data.model.discrete_update(t, &mut self.data.x);
-            self.data.discrete_time = t;
-            self.data_changed();
+            self.discrete_logic(t, false);
             self.event_with(|| format!("state event at t = {t} s from changed inputs"));
-        }
-        if M::EVENT_INDICATORS > 0 {
+        } else {
             self.remember_indicators(t.next_up());
         }
     }

@@ -427,7 +427,7 @@ impl<M: Model> Instance<M> {
         let t = self.snap(self.data.time);
         if self.data.phase != Phase::ContinuousTimeMode || clock::same_instant(t, self.data.discrete_time) {
             t.next_up()
-        } else if self.is_discrete_instant(t) {
+        } else if self.is_breakpoint(t) {
             t - 2.0 * clock::resolution(t)
         } else {
             t
@@ -764,21 +764,14 @@ impl<M: Model> Instance<M> {
                         ),
                     );
                 }
-                self.state_event(at);
+                self.discrete_logic(at, false);
+                self.event_with(|| format!("state event at t = {at} s"));
                 t = at;
                 continue;
             }
             // A crossing within the resolution of `next` is `next` (the state differs by < 1e-12 s).
             if discrete || crossing.is_some() {
-                self.data.model.discrete_update(next, &mut self.data.x);
-                self.data.discrete_time = next;
-                if next < end && clock::same_instant(next, breakpoint) {
-                    self.data.model.sample_inputs(next);
-                }
-                self.data_changed();
-                if M::EVENT_INDICATORS > 0 {
-                    self.remember_indicators(next.next_up());
-                }
+                self.discrete_logic(next, discrete && next < end);
             }
             t = next;
         }
@@ -839,15 +832,6 @@ impl<M: Model> Instance<M> {
             dt = (tried * step_factor(error)).min(end - start);
         }
         Ok(unlocated.then_some(end))
-    }
-
-    /// The discrete logic at a sign change of an event indicator at `t`, inside a substep.
-    fn state_event(&mut self, t: f64) {
-        self.data.model.discrete_update(t, &mut self.data.x);
-        self.data.discrete_time = t;
-        self.data_changed();
-        self.remember_indicators(t.next_up());
-        self.event_with(|| format!("state event at t = {t} s"));
     }
 
     /// After a substep from `t` to `t_next`: a non-finite state is an error (the state before the
@@ -913,9 +897,7 @@ impl<M: Model> Instance<M> {
         }
         self.data.clone_from(snapshot);
         self.data_changed();
-        if M::EVENT_INDICATORS > 0 {
-            self.remember_indicators(self.data.time.next_up());
-        }
+        self.remember_indicators(self.data.time.next_up());
         Ok(())
     }
 }

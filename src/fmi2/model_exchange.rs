@@ -60,31 +60,22 @@ impl<M: Model> Instance<M> {
         self.require_model_exchange(&[Phase::EventMode])?;
         let t = self.snap(self.data.time);
         let mut changed = false;
-        let time_event = self.is_discrete_instant(t) && !clock::same_instant(t, self.data.discrete_time);
+        let at_breakpoint = self.is_breakpoint(t);
+        let time_event = at_breakpoint && !clock::same_instant(t, self.data.discrete_time);
         if time_event || self.indicators_crossed(t.next_up()) {
             self.x_before_substep.copy_from_slice(&self.data.x);
-            let at_breakpoint = self.is_breakpoint(t);
-            self.data.model.discrete_update(t, &mut self.data.x);
-            if at_breakpoint {
-                self.data.model.sample_inputs(t);
-            }
-            self.data.discrete_time = t;
+            self.discrete_logic(t, at_breakpoint);
             changed = self.data.x != self.x_before_substep;
-            self.data_changed();
             if changed {
                 self.event_with(|| format!("discrete event at t = {t} s changed the continuous states"));
             }
+        } else {
+            self.remember_indicators(t.next_up());
         }
-        self.remember_indicators(t.next_up());
         Ok(EventInfo {
             values_of_continuous_states_changed: changed,
             next_event_time: self.next_event_time(t),
         })
-    }
-
-    /// Whether the discrete logic acts at `t` as a time event: a model breakpoint.
-    pub(super) fn is_discrete_instant(&self, t: f64) -> bool {
-        self.is_breakpoint(t)
     }
 
     /// The first discrete instant after `t`, if there is one.
