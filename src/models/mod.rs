@@ -2,6 +2,7 @@
 
 pub mod control;
 pub mod handling;
+pub mod limits;
 pub mod longitudinal;
 pub mod powertrain;
 pub mod ranges;

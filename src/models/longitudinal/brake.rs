@@ -20,6 +20,7 @@
 
 use crate::clock::Clock;
 use crate::model::{Lens, StateVariable, Variable};
+use crate::models::limits;
 
 /// Brake hydraulics and ABS of one wheel.
 #[derive(Debug, Clone, Default)]
@@ -77,26 +78,18 @@ impl AbsBrake {
     /// valve signal turns back, and -1 once the driver's pressure differs from the one it is held at.
     /// (Never identically zero while held: root finders ignore an indicator that sits at zero.)
     pub fn limit_indicator(&self, lag: f64, pressure: f64, commanded: f64) -> f64 {
-        match self.limit {
-            0 => (commanded - pressure).min(pressure),
-            1 if commanded == self.held_command => lag,
-            1 => -1.0,
-            _ => -lag,
+        if self.limit == 1 && commanded != self.held_command {
+            -1.0
+        } else {
+            limits::limit_indicator(self.limit, pressure, 0.0, commanded, lag)
         }
     }
 
     /// Keeps the pressure within 0 and `commanded` [Pa] and holds it at the limit it has reached
     /// while the valve lag `lag` [1] drives it further.
     fn hold_at_limits(&mut self, lag: f64, pressure: &mut f64, commanded: f64) {
-        *pressure = pressure.min(commanded).max(0.0);
         self.held_command = commanded;
-        self.limit = if *pressure >= commanded && lag > 0.0 {
-            1
-        } else if *pressure <= 0.0 && lag < 0.0 {
-            -1
-        } else {
-            0
-        };
+        self.limit = limits::held_limit(pressure, 0.0, commanded, lag);
     }
 
     /// Brake torque [N m] of pressure `pressure` [Pa].

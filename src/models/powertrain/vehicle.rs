@@ -12,6 +12,7 @@
 
 use super::driveline::{ShiftState, Tables, GEARS, TABLE_FILES};
 use crate::model::{Experiment, Lens, Model, StateVariable, Variable};
+use crate::models::limits;
 use crate::models::ranges::{Limits, Within, INERTIA, LENGTH, MASS, MAX_SPEED};
 use crate::tire::RollingResistance;
 use crate::units::STANDARD_GRAVITY;
@@ -206,13 +207,8 @@ impl Powertrain {
     fn hold_engine_speed(&mut self, x: &mut [f64], pedals: Pedals) {
         x[ENGINE_SPEED] = self.engine_speed_within_limits(x[ENGINE_SPEED]);
         let rate = self.engine_torque_rate(&self.operating_point(x, pedals));
-        self.engine_limit = if x[ENGINE_SPEED] >= self.max_engine_speed && rate > 0.0 {
-            1
-        } else if x[ENGINE_SPEED] <= self.min_engine_speed && rate < 0.0 {
-            -1
-        } else {
-            0
-        };
+        let (min, max) = (self.min_engine_speed, self.max_engine_speed);
+        self.engine_limit = limits::held_limit(&mut x[ENGINE_SPEED], min, max, rate);
     }
 
     /// The event indicators in state `x` with the pedals at `pedals`: [engine-speed limits, shift
@@ -221,11 +217,14 @@ impl Powertrain {
     /// vehicle speed to the engaged gear's up- and downshift speeds, negative while the schedule asks
     /// for a shift.
     pub fn indicators(&self, x: &[f64], pedals: Pedals, z: &mut [f64]) {
-        let engine_speed = x[ENGINE_SPEED];
-        z[0] = match self.engine_limit {
-            0 => (self.max_engine_speed - engine_speed).min(engine_speed - self.min_engine_speed),
-            limit => f64::from(limit) * self.engine_torque_rate(&self.operating_point(x, pedals)),
+        // The torque rate matters only while held: computed only then.
+        let rate = if self.engine_limit == 0 {
+            0.0
+        } else {
+            self.engine_torque_rate(&self.operating_point(x, pedals))
         };
+        let (min, max) = (self.min_engine_speed, self.max_engine_speed);
+        z[0] = limits::limit_indicator(self.engine_limit, x[ENGINE_SPEED], min, max, rate);
         let (gear, speed) = (self.shift.gear(), x[VEHICLE_SPEED]);
         z[1] = (self.tables.upshift_speed(gear, pedals.throttle) - speed)
             .min(speed - self.tables.downshift_speed(gear, pedals.throttle));
