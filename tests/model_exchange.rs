@@ -907,9 +907,12 @@ fn abs_off(slave: &Slave) {
 }
 
 /// The event indicators of Longitudinal2Dof (0 pressure limit, 1 wheel, 2 standstill, 3 brake
-/// applied) change sign where the thresholds lie: the pressure at the closed-form crossing instant
-/// of the full brake, the wheel where its spin passes zero, the standstill where the speeds fall
-/// below the stop speed (low_speed_threshold / 100) with the brake able to hold the vehicle.
+/// applied, 4 the tire table's kinks, 5 the slip's regularisation) change sign where the thresholds
+/// lie: the pressure at the closed-form crossing instant of the full brake, the wheel where its spin
+/// passes zero, the standstill where the speeds fall below the stop speed (low_speed_threshold / 100)
+/// with the brake able to hold the vehicle, the kinks at the nodes of the mu-slip table (reference
+/// sheet §6.5) where its slope changes (braking slip 0.15: slope 3.4 below, 0.6 above) and not where
+/// it does not (0.95: 0.2 on both sides), the regularisation at |v| = low_speed_threshold.
 #[test]
 fn event_indicators_change_sign_at_the_thresholds() {
     let fmu = open("Longitudinal2Dof");
@@ -927,10 +930,16 @@ fn event_indicators_change_sign_at_the_thresholds() {
         ok(&slave, "set t", set_time(&slave, t));
         let x = [speed, omega, brake.lag(t), brake.pressure(t), 0.0, 0.0, 0.0];
         ok(&slave, "set x", set_states(&slave, &x));
-        let mut z = [0.0; 4];
+        let mut z = [0.0; 6];
         ok(&slave, "fmi2GetEventIndicators", get_event_indicators(&slave, &mut z));
         z
     };
+    let at_braking_slip = |s: f64| indicators(0.07, v0, (1.0 - s) * omega0)[4];
+    assert!(at_braking_slip(0.149) * at_braking_slip(0.151) < 0.0, "a kink at 0.15");
+    assert!(at_braking_slip(0.94) * at_braking_slip(0.96) > 0.0, "collinear nodes are no kink");
+    let low_speed = 100.0 * stop_speed;
+    let regularisation = |v: f64| indicators(0.07, v, 0.0)[5];
+    assert!(regularisation(0.99 * low_speed) < 0.0 && regularisation(1.01 * low_speed) > 0.0);
     let before = indicators(crossing - 1e-7, v0, omega0);
     let after = indicators(crossing + 1e-7, v0, omega0);
     assert!(before[0] > 0.0 && after[0] < 0.0, "pressure limit: {before:?} -> {after:?}");
@@ -939,8 +948,8 @@ fn event_indicators_change_sign_at_the_thresholds() {
     assert!(indicators(0.07, 0.5 * stop_speed, 0.0)[2] < 0.0, "slow, and the brake holds");
     assert!(indicators(0.07, 2.0 * stop_speed, 0.0)[2] > 0.0, "still too fast");
     assert!(before[3] > 0.0, "braking");
-    let mut wrong = [0.0; 3];
-    assert_eq!(get_event_indicators(&slave, &mut wrong), FMI2_ERROR, "ni must be 4");
+    let mut wrong = [0.0; 4];
+    assert_eq!(get_event_indicators(&slave, &mut wrong), FMI2_ERROR, "ni must be 6");
 }
 
 /// Co-Simulation locates the same crossing inside its integration step: just before the closed-form

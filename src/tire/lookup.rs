@@ -36,6 +36,8 @@ pub const DEFAULT_TABLE_CSV: &str = include_str!("data/tire_table.csv");
 pub struct SlipCurves {
     pub slips: Vec<f64>,
     pub values: Vec<Vec<f64>>,
+    /// The slip nodes where the curve at some load node changes slope (found once, by `new`).
+    kinks: Vec<f64>,
 }
 
 /// The tables of one tire.
@@ -56,12 +58,62 @@ fn interval(xs: &[f64], x: f64) -> usize {
     xs.partition_point(|&v| v <= x).saturating_sub(1).min(xs.len() - 2)
 }
 
+/// The slip nodes where the slope changes at some load node. An end node is one unless the end
+/// interval is flat at every load, since the curve is held beyond it. Slopes that differ by round-off
+/// of the curve's largest slope (collinear nodes) are one slope.
+fn kinks(slips: &[f64], values: &[Vec<f64>]) -> Vec<f64> {
+    let loads = values.first().map_or(0, Vec::len);
+    let slope = |i: usize, j: usize| (values[i + 1][j] - values[i][j]) / (slips[i + 1] - slips[i]);
+    let intervals = slips.len().saturating_sub(1);
+    let steepest = (0..intervals)
+        .flat_map(|i| (0..loads).map(move |j| (i, j)))
+        .fold(0.0f64, |m, (i, j)| m.max(slope(i, j).abs()));
+    let differs = |a: f64, b: f64| (a - b).abs() > 1e-9 * steepest;
+    (0..slips.len())
+        .filter(|&i| {
+            (0..loads).any(|j| {
+                let left = if i == 0 { 0.0 } else { slope(i - 1, j) };
+                let right = if i == intervals { 0.0 } else { slope(i, j) };
+                differs(left, right)
+            })
+        })
+        .map(|i| slips[i])
+        .collect()
+}
+
 /// (1 − t) a + t b: exactly a at t = 0 and exactly b at t = 1.
 fn blend(a: f64, b: f64, t: f64) -> f64 {
     (1.0 - t) * a + t * b
 }
 
 impl SlipCurves {
+    /// The curves through `values[i][j]` at `slips[i]` (strictly increasing, two or more).
+    pub fn new(slips: Vec<f64>, values: Vec<Vec<f64>>) -> Self {
+        let kinks = kinks(&slips, &values);
+        SlipCurves { slips, values, kinks }
+    }
+
+    /// An event indicator for the kinks in slip: the distance [1] from `slip` to the nearest kink,
+    /// with a sign that alternates from one interval between kinks to the next. It is continuous and
+    /// changes sign exactly at every kink, so an integrator stops there instead of stepping across a
+    /// jump of the slope (Modelica's tables generate events at their nodes for the same reason).
+    /// 1 for a curve without kinks.
+    pub fn kink_indicator(&self, slip: f64) -> f64 {
+        let k = &self.kinks;
+        if k.is_empty() {
+            return 1.0;
+        }
+        let interval = k.partition_point(|&node| node <= slip);
+        let below = interval.checked_sub(1).map_or(f64::INFINITY, |i| slip - k[i]);
+        let above = k.get(interval).map_or(f64::INFINITY, |node| node - slip);
+        let distance = below.min(above);
+        if interval % 2 == 0 {
+            distance
+        } else {
+            -distance
+        }
+    }
+
     /// The value at `slip` and `load` [N] for the load nodes `loads`, with the policy of the module docs.
     pub fn value(&self, loads: &[f64], slip: f64, load: f64) -> f64 {
         let slips = &self.slips;
@@ -176,7 +228,7 @@ impl LookupTable {
         let curve = |(slips, values, _): (Vec<f64>, Vec<Vec<f64>>, usize), name: &str| match slips.len() {
             0 => Ok(None),
             1 => Err(format!("tire table {file}: {name} has one row; it needs two or more slip values")),
-            _ => Ok(Some(SlipCurves { slips, values })),
+            _ => Ok(Some(SlipCurves::new(slips, values))),
         };
         let missing = |name: &str| format!("tire table {file}: no {name} rows");
         let [longitudinal, lateral, aligning] = curves;
@@ -241,6 +293,21 @@ impl TireModel for LookupTire {
                 None => trail_moment(self.pneumatic_trail, lateral),
             },
         }
+    }
+
+    /// The tables' kinks in κ and α, on the slip axes scaled by the road friction as the forces are;
+    /// the product changes sign where either does.
+    fn kink_indicator(&self, input: &TireInput) -> f64 {
+        let scale = input.friction / self.reference_friction;
+        if scale <= 0.0 {
+            return 1.0;
+        }
+        let table = &*self.table;
+        let moment =
+            table.aligning_moment.as_ref().map_or(1.0, |c| c.kink_indicator(input.slip_angle / scale));
+        table.longitudinal_force.kink_indicator(input.longitudinal_slip / scale)
+            * table.lateral_force.kink_indicator(input.slip_angle / scale)
+            * moment
     }
 
     fn dependencies(&self) -> ForceDependencies {
@@ -417,7 +484,7 @@ mod tests {
         let shipped = LookupTable::shipped();
         let (slips, loads) = (&shipped.lateral_force.slips, &shipped.loads);
         let values = slips.iter().map(|&a| loads.iter().map(|&fz| exact(a, fz)).collect()).collect();
-        let curves = SlipCurves { slips: slips.clone(), values };
+        let curves = SlipCurves::new(slips.clone(), values);
         let n = 40;
         for i in 0..slips.len() - 1 {
             for j in 0..loads.len() - 1 {

@@ -141,6 +141,13 @@ pub trait TireModel {
 
     /// Which inputs each force uses.
     fn dependencies(&self) -> ForceDependencies;
+
+    /// An event indicator that changes sign exactly where the forces have a kink in the slips (a
+    /// table's nodes; kinks in the load are not marked), so that a vehicle model's integrator stops
+    /// there; 1 (no event) for the smooth models.
+    fn kink_indicator(&self, _input: &TireInput) -> f64 {
+        1.0
+    }
 }
 
 /// −1, 0 or 1 (unlike `f64::signum`, 0 for ±0).
@@ -205,6 +212,16 @@ impl TireModel for TireModelKind {
             TireModelKind::MagicFormula(m) => m.dependencies(),
             TireModelKind::Calspan(m) => m.dependencies(),
             TireModelKind::Lookup(m) => m.dependencies(),
+        }
+    }
+
+    fn kink_indicator(&self, input: &TireInput) -> f64 {
+        match self {
+            TireModelKind::Linear(m) => m.kink_indicator(input),
+            TireModelKind::Dugoff(m) => m.kink_indicator(input),
+            TireModelKind::MagicFormula(m) => m.kink_indicator(input),
+            TireModelKind::Calspan(m) => m.kink_indicator(input),
+            TireModelKind::Lookup(m) => m.kink_indicator(input),
         }
     }
 }

@@ -124,30 +124,43 @@ def test_model_exchange_matches_the_scipy_reference(request, case):
     assert not failures, "\n".join(failures)
 
 
-def test_model_exchange_full_brake_without_abs_matches_scipy():
+#: CVode's rtol -> tolerances of the full brake: (speed [m/s], stopping distance [m], pressure / PBmax,
+#: instants [s] of the pressure limit, the wheel lock and the stop). See the test's docstring.
+FULL_BRAKE_TOLERANCES = {
+    1e-10: (1e-7, 1e-6, 1e-9, {"full": 1e-9, "locked": 1e-8, "rest": 1e-8}),
+    1e-12: (1e-9, 1e-8, 1e-10, {"full": 1e-9, "locked": 1e-9, "rest": 1e-9}),
+}
+
+
+@pytest.mark.parametrize("rtol", list(FULL_BRAKE_TOLERANCES))
+def test_model_exchange_full_brake_without_abs_matches_scipy(rtol):
     """Longitudinal2Dof's full brake with ABS off (the case of test_longitudinal.py) in ME vs the
     scipy transcription (reference.longitudinal.Quarter: valve lag, pressure ramp to PBmax, wheel
     lock at omega = 0, sliding to rest, each switch an event that solve_ivp locates on its own).
     In the FMU the pressure limit, the wheel lock and the stop are state events (event indicators)
-    that CVode's root finder locates. The CS test allows 1e-3 m/s, 5e-3 m and 1e-7 of PBmax for
-    RK4's error at the kinks of the mu-slip table; CVode has no such error, but both integrators
-    step across those kinks (no events there). Tolerances: 1e-5 m/s, 1e-5 m and 1e-9 of PBmax
-    (measured 3.0e-6 m/s, 5e-6 m, 1e-10). Event instants, each located to ~1e-12 s on both sides:
-    the pressure limit depends on the hydraulics alone (q, p in closed form): 1e-9 s (measured
-    1.4e-11 s); the wheel lock comes after 0.3 s of wheel dynamics across the table's kinks: 1e-8 s
-    (measured 2.1e-9 s); the stop moves with the speed's error over 3.9 s, 3e-6 m/s at a
-    deceleration of ~8 m/s^2: 1e-6 s (measured 2.9e-7 s)."""
+    that CVode's root finder locates; so are the kinks of the mu-slip table and the slip's
+    regularisation at v_low, which the reference does not split at: it is solved at rtol 1e-12,
+    where crossing them costs 4e-11 m/s (against 1e-13; at 1e-10 it cost 3e-6 m/s).
+    Tolerances per CVode rtol (measured values in brackets):
+    * 1e-10, the issue's setting. The speed's global error over 3.9 s is CVode's: 1e-7 m/s
+      (2.8e-8), the distance 1e-6 m (1.0e-7), the pressure 1e-9 of PBmax (2.7e-10). An instant that
+      comes after integrating moves with that error: the wheel lock (after 0.3 s of wheel dynamics)
+      1e-8 s (1.2e-9), the stop by the speed error over a deceleration of ~8 m/s^2, 1e-8 s
+      (3.2e-9); the pressure limit depends on the hydraulics alone (q, p in closed form): 1e-9 s.
+    * 1e-12, where the integration error no longer hides the location: every instant within
+      1e-9 s (1.6e-13, 1.0e-11, 3.5e-11 s); speed 1e-9 m/s (2.4e-10), distance 1e-8 m (8.2e-10),
+      pressure 1e-10 of PBmax (6.5e-12)."""
+    speed_tol, distance_tol, pressure_tol, instant_tols = FULL_BRAKE_TOLERANCES[rtol]
     p = {**lref.QUARTER, "brake_pressure_rate": 2e8}
     result = fh.simulate(fh.fmu_of("Longitudinal2Dof"), start_values={**p, "abs_enabled": False},
                          stop_time=5.0, output_interval=1e-3, fmi_type="ModelExchange", solver="CVode",
-                         relative_tolerance=1e-10)
+                         relative_tolerance=rtol)
     times, rows = np.unique(np.asarray(result["time"], dtype=float)[::-1], return_index=True)
     rows = len(result) - 1 - rows  # the row after an event where fmpy recorded two
     col = lambda n: np.asarray(result[n], dtype=float)[rows]  # noqa: E731
     quarter = lref.Quarter(p, pressure=p["test_brake_pressure"])
     v0, radius = p["initial_speed"], p["wheel_radius"]
-    _, expected, log = quarter.simulate([v0, v0 / radius, 0.0, 0.0, 0.0], 5.0, times)
-    assert [phase for _, phase in log][-2:] == ["locked", "rest"], log
+    _, expected, log = quarter.simulate([v0, v0 / radius, 0.0, 0.0, 0.0], 5.0, times, tolerance=1e-12)
     first = lambda condition: float(np.asarray(result["time"], dtype=float)[np.argmax(condition)])  # noqa: E731
     in_me = {
         "locked": first(np.asarray(result["wheel_speed"]) == 0.0),
@@ -159,16 +172,17 @@ def test_model_exchange_full_brake_without_abs_matches_scipy():
     assert [phase for _, phase in log] == ["rolling", "locked", "rest"], log
     in_scipy = {"full": log[0][0], "locked": log[1][0], "rest": log[2][0]}
     deviations = {
-        "vehicle_speed": (float(np.max(np.abs(col("vehicle_speed") - expected[0]))), 1e-5, "m/s"),
-        "stopping_distance": (abs(col("stopping_distance")[-1] - expected[2][-1]), 1e-5, "m, at the end"),
+        "vehicle_speed": (float(np.max(np.abs(col("vehicle_speed") - expected[0]))), speed_tol, "m/s"),
+        "stopping_distance": (abs(col("stopping_distance")[-1] - expected[2][-1]), distance_tol,
+                              "m, at the end"),
         "applied_brake_pressure / PBmax": (
             float(np.max(np.abs(col("applied_brake_pressure") - expected[4]))) / p["test_brake_pressure"],
-            1e-9, "relative"),
+            pressure_tol, "relative"),
     }
-    for event, tol in {"full": 1e-9, "locked": 1e-8, "rest": 1e-6}.items():
+    for event, tol in instant_tols.items():
         t = in_scipy[event]
         deviations[f"instant of {event!r}"] = (abs(in_me[event] - t), tol, f"s (scipy {t!r} s)")
-    failures = fh.report("test_model_exchange_full_brake_without_abs_matches_scipy", deviations)
+    failures = fh.report(f"test_model_exchange_full_brake_without_abs_matches_scipy[{rtol}]", deviations)
     assert not failures, "\n".join(failures)
 
 

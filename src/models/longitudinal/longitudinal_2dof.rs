@@ -159,13 +159,14 @@ Low speed: below low_speed_threshold the slip divides by the threshold instead o
 
 Brakes: the applied brake torque is T_b = brake_gain p + brake_torque. The brake_torque input acts directly (a brake model outside this FMU); the driver's brake_pressure input (plus the built-in test brake) goes through the hydraulics and the ABS in the form of the MathWorks example: a valve signal u = +1 (build) or -1 (release) passes a first-order lag brake_time_constant and is integrated at brake_pressure_rate into the pressure p, limited to [0, driver pressure]. With abs_enabled the valve releases when the braking slip 1 - r omega/v exceeds abs_target_slip and builds below; it decides at the instants of a fixed sample clock (abs_sample_time), where the integration substeps end, so results do not depend on the communication step. Without ABS the valve always builds and the wheel locks under a full brake.
 
-Events: the pressure reaching 0 or the driver's pressure, the wheel spinning down to rest or breaking away, the vehicle coming to rest or starting, and the brake being applied or released are state events, the sign changes of four event indicators. Co-Simulation locates each inside its integration step to 1e-12 s; Model Exchange hands the indicators to the importer's root finder. The ABS valve decides on its sample clock (time events in Model Exchange).
+Events: the pressure reaching 0 or the driver's pressure, the wheel spinning down to rest or breaking away, the vehicle coming to rest or starting, and the brake being applied or released are state events, the sign changes of four event indicators. Two more mark where the tire force has a kink in time, so that no integrator steps across one: the slip passing a node of the mu-slip table (where its slope changes) and the speed passing low_speed_threshold (where the slip's max(|v|, v_low) switches); they change nothing. Co-Simulation locates each inside its integration step to 1e-12 s; Model Exchange hands the indicators to the importer's root finder. The ABS valve decides on its sample clock (time events in Model Exchange).
 
 Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax) at test_brake_start, so the default experiment is the example's full brake from 88 ft/s with ABS; set abs_enabled = false to see the wheel lock and the longer stop, and test_brake = false when a driver or controller brakes. stopping_distance and stopping_time count from the brake application and stay constant once the vehicle is at rest; vehicle_stopped tells that it is.";
     const PARAMETER_SOURCE: &'static str = "MathWorks ABS example sldemo_absbrake, data file sldemo_absdata.m (reference sheet section 6.5; public copy github.com/heqiaoliu/Viral-Dark-Matter), converted from US units: v0 = 88 ft/s = 26.8224 m/s, Rr = 15/12 ft = 0.381 m, I = 5 slug ft^2 = 6.779 kg m^2, Kf = 1 lbf ft/psi = 1.966e-4 N m/Pa, PBmax = 1500 psi = 103.4 bar, TB = 0.01 s, the mu-slip table, desired slip 0.2. The example's wheel carries the weight W = m g/4 of its vehicle (m = 50 slug) but decelerates all of m; as a quarter vehicle (wheel_load_share = 1) this wheel carries and brakes m/4 = 12.5 slug = 182.4 kg. The example's own pressure rate is 100 psi/s (its Hydraulic Lag 100/(TB s + 1)), PBmax in 15 s, matched to its whole-vehicle mass on one wheel; the default brake_pressure_rate = 2000 bar/s (PBmax in 52 ms) is a full-brake build-up of a production brake, not from the example. The example's own configuration: scripts/scenarios/book_fig_10_25_abs.json. No aerodynamic drag or rolling resistance (the example has none); air density 1.225 kg/m^3 (ISA).";
     const STATES: usize = 7;
-    /// Pressure limits, wheel lock and release, standstill, brake applied or released.
-    const EVENT_INDICATORS: usize = 4;
+    /// Pressure limits, wheel lock and release, standstill, brake applied or released; the kinks of
+    /// the tire force (the mu-slip table's nodes, |v| = v_low), which switch nothing.
+    const EVENT_INDICATORS: usize = 6;
     const STATE_VARIABLES: &'static [StateVariable] =
         &join_states::<7>(&[&MOTION_STATES, &AbsBrake::STATES, &Standstill::TRIP_STATES]);
     const MAX_STEP: f64 = 5e-4;
@@ -349,6 +350,8 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
         let speeds = [x[SPEED], x[WHEEL_SPEED] * self.wheel.radius];
         z[2] = self.standstill.indicator(&speeds, self.tire.low_speed, b.hold_margin);
         z[3] = if b.braking { 1.0 } else { -1.0 };
+        let tire = self.tire.input(b.load, b.slip, 0.0, x[SPEED], self.friction_scale);
+        z[4..6].copy_from_slice(&self.tire.kink_indicators(&tire));
     }
 
     fn discrete_update(&mut self, t: f64, x: &mut [f64]) {

@@ -10,7 +10,7 @@ use crate::fmi_enum;
 use crate::model::{Lens, Variable};
 use crate::tire::{
     Calspan, Dugoff, Linear, LookupTable, LookupTire, MagicFormula, RollingResistance, SlipCurves, Tire,
-    TireForces, TireInput, TireModelKind,
+    TireForces, TireInput, TireModel, TireModelKind,
 };
 use std::sync::Arc;
 
@@ -62,10 +62,10 @@ fn mu_slip_table() -> Arc<LookupTable> {
     let driving = ABS_EXAMPLE_MU_SLIP.iter().skip(1).copied();
     let (slips, values) =
         braking.chain(driving).map(|(kappa, mu)| (kappa, loads.iter().map(|fz| mu * fz).collect())).unzip();
-    let no_side_force = SlipCurves { slips: vec![-1.0, 1.0], values: vec![vec![0.0; 2]; 2] };
+    let no_side_force = SlipCurves::new(vec![-1.0, 1.0], vec![vec![0.0; 2]; 2]);
     Arc::new(LookupTable {
         loads,
-        longitudinal_force: SlipCurves { slips, values },
+        longitudinal_force: SlipCurves::new(slips, values),
         lateral_force: no_side_force,
         aligning_moment: None,
     })
@@ -163,6 +163,13 @@ impl TireSetup {
         }
     }
 
+    /// Event indicators of the kinks of the forces at `input` (from [`Self::input`]) in time: the
+    /// tire's own (a table's nodes, [`TireModel::kink_indicator`]) and the slips' regularisation,
+    /// whose max(|v|, v_low) switches where the wheel's forward speed passes v_low.
+    pub fn kink_indicators(&self, input: &TireInput) -> [f64; 2] {
+        [self.tire.model.kink_indicator(input), input.speed.abs() - self.low_speed]
+    }
+
     /// Largest force [N] the tire transmits at rest under `load` [N]: μ Fz.
     pub fn static_friction_force(&self, load: f64, friction_scale: f64) -> f64 {
         self.friction * friction_scale * load.max(0.0)
@@ -239,7 +246,6 @@ impl Aerodynamics {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tire::TireModel;
 
     /// The mu-slip tire gives exactly −μ(s) Fz at and between the table's nodes, at any load.
     #[test]
@@ -259,6 +265,31 @@ mod tests {
         assert!((fx(-0.125, 2000.0) + 0.885 * 2000.0).abs() < 1e-9);
         assert!((fx(0.1, 20_000.0) - 0.8 * 20_000.0).abs() < 1e-9);
         assert_eq!(fx(-3.0, 1000.0), fx(-1.0, 1000.0));
+    }
+
+    /// The kink indicator of the mu-slip tire changes sign exactly at the nodes of the example's
+    /// table (reference sheet §6.5) where the slope changes, mirrored for driving: braking slip 0.1
+    /// (slope 8 to 3.4), 0.15 (to 0.6), 0.2 (to −0.4), 0.5 (to −0.5), 0.6 (to −0.4), 0.85 (to −0.2)
+    /// and 1 (to 0, held beyond), and nowhere else (not at 0, where the mirrored curve keeps slope
+    /// 8). On a road of friction 0.5 the kinks move to half the slip, as the forces do.
+    #[test]
+    fn kink_indicator_changes_sign_at_the_table_kinks_only() {
+        let braking = [0.1, 0.15, 0.2, 0.5, 0.6, 0.85, 1.0];
+        let expected: Vec<f64> = braking.iter().rev().map(|s| -s).chain(braking).collect();
+        let mut setup = TireSetup { choice: VehicleTire::MuSlipCurve, ..TireSetup::default() };
+        setup.update();
+        for friction in [1.0, 0.5] {
+            let z = |kappa: f64| setup.kink_indicators(&setup.input(3000.0, kappa, 0.0, 20.0, friction))[0];
+            let step = 1e-4;
+            let grid: Vec<f64> = (0..24_000).map(|k| -1.2 + step * (k as f64 + 0.5)).collect();
+            let changes: Vec<f64> =
+                grid.windows(2).filter(|w| z(w[0]) * z(w[1]) < 0.0).map(|w| w[0]).collect();
+            assert_eq!(changes.len(), expected.len(), "friction {friction}: {changes:?}");
+            for (found, node) in changes.iter().zip(&expected) {
+                assert!((found + 0.5 * step - friction * node).abs() < step, "{found} vs {node}");
+            }
+        }
+        assert_eq!(setup.kink_indicators(&setup.input(3000.0, 0.0, 0.0, 0.4, 1.0))[1], 0.4 - setup.low_speed);
     }
 
     /// friction_coefficient f acts by the similarity method, F(kappa) = f F_table(kappa/f), with the

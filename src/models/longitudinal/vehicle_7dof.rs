@@ -501,13 +501,14 @@ Body: m (vx' - vy r) = sum Fx_b - F_aero, m (vy' + vx r) = sum Fy_b, Iz r' = sum
 
 Loads: static m g l_r/(2L) per front wheel and m g l_f/(2L) per rear wheel, minus/plus m h a_x/(2L) front/rear (longitudinal transfer) and minus/plus m h a_y (l_other/L)/t_axle on the left/right wheels (lateral transfer, rigid body without roll centres), with a_x = vx' - vy r and a_y = vy' + vx r. Because the loads change the forces that cause the accelerations, each evaluation solves for consistent accelerations (Newton's method with secant estimates of each tire's force-load slope, to 1e-9 m/s^2), starting from the previous substep's values. A wheel that would get a negative load is lifted (load 0).
 
-Drive and brakes: drive_torque goes to the axles in the ratio drive_torque_front_share (CommonRoad's T_se) and through an open differential, half to each wheel of an axle; brake_torque is split by brake_torque_front_share (T_sb), half per wheel; the per-wheel inputs are added. Each brake is Coulomb friction that locks its wheel at rest while it can hold it. Low speed: the slips are regularised below low_speed_threshold; when the vehicle's speed, yaw motion and every wheel's rolling speed fall below 1/100 of that threshold (the creep speed that the zero-slip force offsets of a Magic Formula set leave is smaller) and every brake holds its wheel against its drive torque, the vehicle is at rest exactly and stays there until a drive torque exceeds its brake. Each wheel locking or breaking away, the standstill and the brake being applied or released are state events, the sign changes of six event indicators, located inside the integration step in Co-Simulation (to 1e-12 s) and by the importer's root finder in Model Exchange.
+Drive and brakes: drive_torque goes to the axles in the ratio drive_torque_front_share (CommonRoad's T_se) and through an open differential, half to each wheel of an axle; brake_torque is split by brake_torque_front_share (T_sb), half per wheel; the per-wheel inputs are added. Each brake is Coulomb friction that locks its wheel at rest while it can hold it. Low speed: the slips are regularised below low_speed_threshold; when the vehicle's speed, yaw motion and every wheel's rolling speed fall below 1/100 of that threshold (the creep speed that the zero-slip force offsets of a Magic Formula set leave is smaller) and every brake holds its wheel against its drive torque, the vehicle is at rest exactly and stays there until a drive torque exceeds its brake. Each wheel locking or breaking away, the standstill and the brake being applied or released are state events, the sign changes of six event indicators. Eight more mark where a tire force has a kink in time, so that no integrator steps across one (they change nothing): each wheel's slips passing a node of a look-up table tire (none for the smooth tire models) and each wheel's forward speed passing low_speed_threshold (where the slips' max(|v_cx|, v_low) switches). All are located inside the integration step in Co-Simulation (to 1e-12 s) and by the importer's root finder in Model Exchange.
 
 Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at test_steer_start and a brake application (test_brake_torque, split as brake_torque) at test_brake_start, from initial_speed: braking in a turn down to standstill. Set test_steer = external and test_brake = false when a driver or controller drives the inputs.";
     const PARAMETER_SOURCE: &'static str = "CommonRoad vehicle 2 (BMW 320i): M. Althoff, G. Würsching, CommonRoad: Vehicle Models (2020), Tab. 6 (reference sheet section 5): total mass, yaw inertia, CG position and height, track widths, wheel radius and spin inertia, brake split T_sb = 0.66 and drive split T_se = 0 (rear-wheel drive). Tire: Magic Formula with Pacejka's Table A3.1 coefficients (205/60R15, a tire of this car's size; reference sheet section 8.5 a), the complete set with aligning moment (the CommonRoad tire set, tire_model = magic_formula_commonroad, has none). Rolling resistance: the tire library's Wong form 0.01 (1 + V/(160 km/h)). No aerodynamic drag (the data set has none).";
     const STATES: usize = 13;
-    /// Each wheel's lock and release, standstill, brake applied or released.
-    const EVENT_INDICATORS: usize = 6;
+    /// Each wheel's lock and release, standstill, brake applied or released; each wheel's tire-force
+    /// kinks (a table's nodes, |v_cx| = v_low), which switch nothing.
+    const EVENT_INDICATORS: usize = 14;
     const STATE_VARIABLES: &'static [StateVariable] = &join_states::<13>(&[
         &[LONGITUDINAL_STATE],
         &LATERAL_MOTION_STATES,
@@ -718,6 +719,9 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         z[4] =
             self.standstill.indicator(&self.standstill_speeds(x), self.tire.low_speed, self.hold_margin(t));
         z[5] = if self.braking(t) { 1.0 } else { -1.0 };
+        for (i, wheel) in self.wheels(self.steering.at(t), x).iter().enumerate() {
+            [z[6 + i], z[10 + i]] = self.tire.kink_indicators(&wheel.input);
+        }
     }
 
     /// The warm start of the load-transfer iteration follows the motion from substep to substep.

@@ -32,8 +32,8 @@ POUND_FORCE = 4.4482216152605
 SLUG = POUND_FORCE / FOOT
 PSI = POUND_FORCE / 0.0254 ** 2
 
+#: DOP853's default rtol and atol.
 RTOL = 1e-10
-ATOL = 1e-10
 
 #: sldemo_absdata.m, reference sheet 6.5: braking slip 0:0.05:1 and friction coefficient.
 MU_SLIP_S = np.linspace(0.0, 1.0, 21)
@@ -133,8 +133,11 @@ class Quarter:
             return [dv, dw, y[0], dq, dp]
         return f
 
-    def simulate(self, y0, t_end, t_eval, phase="rolling", max_phases=20):
-        """Piecewise solution; returns (t, y[5, n], list of (event time, new phase))."""
+    def simulate(self, y0, t_end, t_eval, phase="rolling", max_phases=20, tolerance=RTOL):
+        """Piecewise solution; returns (t, y[5, n], list of (event time, new phase)). ``tolerance``
+        is DOP853's rtol and atol; the mu-slip table's kinks are not phases, so the step across
+        one errs by about the tolerance (1e-10 leaves ~3e-6 m/s after three kinks at low speed;
+        1e-12 leaves 4e-11 m/s against 1e-13)."""
         y0 = np.array(y0, dtype=float)
         saturated = self.pressure <= y0[4]
         if saturated:
@@ -169,7 +172,7 @@ class Quarter:
                 events.append(full)
             sel = t_eval[(t_eval >= t0) & (t_eval <= t_end)]
             sol = solve_ivp(self.rhs(phase, saturated), (t0, t_end), y0, method="DOP853",
-                            rtol=RTOL, atol=ATOL, t_eval=sel, events=events or None)
+                            rtol=tolerance, atol=tolerance, t_eval=sel, events=events or None)
             ts.append(sol.t)
             ys.append(sol.y)
             if sol.status != 1:
