@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AccVehicle" guid="{52d1c3f5-0598-5641-7a13-773567c0bcca}" description="Adaptive cruise control closed loop: AccController driving the Powertrain vehicle behind a leader" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="AccVehicle" guid="{6c997f85-1a8f-f268-0ced-e8d988a51c78}" description="Adaptive cruise control closed loop: AccController driving the Powertrain vehicle behind a leader" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="AccVehicle" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="AccVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -367,10 +367,10 @@
       <Unknown index="72" dependencies="8 56 65 67 77"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
+      <Unknown index="78" dependencies="56 65"/>
+      <Unknown index="79" dependencies="55 56 65"/>
+      <Unknown index="80" dependencies="65"/>
+      <Unknown index="81" dependencies="7"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Bicycle2Dof" guid="{5037574e-7c52-4f34-c02b-540938c70465}" description="2DOF bicycle handling model: lateral velocity and yaw rate at constant speed, side-force and side-wind disturbances, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Bicycle2Dof" guid="{aef98a92-1c66-6e26-1461-094a1506c85b}" description="2DOF bicycle handling model: lateral velocity and yaw rate at constant speed, side-force and side-wind disturbances, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Bicycle2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Bicycle2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -304,11 +304,11 @@
       <Unknown index="48" dependencies="20 21 46 47 48"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
+      <Unknown index="52" dependencies="11 13 15 20 21 39 40"/>
+      <Unknown index="53" dependencies="11 13 15 20 21 39 40"/>
+      <Unknown index="54" dependencies="11 21 48"/>
+      <Unknown index="55" dependencies="11 21 48"/>
+      <Unknown index="56" dependencies="20"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="20"/>

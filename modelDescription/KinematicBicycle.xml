@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KinematicBicycle" guid="{ec8f1169-8468-d1bf-25c0-0f27c60eadf4}" description="Kinematic bicycle (lateral vehicle kinematic model): path from speed and front/rear steer angles, no tire slip" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KinematicBicycle" guid="{ababb9e2-60ba-c4cc-2278-2fd349a0e354}" description="Kinematic bicycle (lateral vehicle kinematic model): path from speed and front/rear steer angles, no tire slip" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="KinematicBicycle" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="KinematicBicycle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -145,9 +145,9 @@
       <Unknown index="19" dependencies="17 18 19"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
+      <Unknown index="23" dependencies="3 4 10 11 19"/>
+      <Unknown index="24" dependencies="3 4 10 11 19"/>
+      <Unknown index="25" dependencies="3 4 10 11"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="6"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Longitudinal2Dof" guid="{94948197-fa15-1817-b5cc-438a19a6834b}" description="Longitudinal quarter vehicle, 2 DOF (speed, wheel spin) with brake hydraulics and ABS" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="Longitudinal2Dof" guid="{9df15c30-3264-bf8f-664a-00b80ebb6ec4}" description="Longitudinal quarter vehicle, 2 DOF (speed, wheel spin) with brake hydraulics and ABS" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="Longitudinal2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Longitudinal2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -324,13 +324,13 @@
       <Unknown index="52" dependencies="36 37 49 50 51 57 58"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
+      <Unknown index="59" dependencies="30 31 33 34 35 36 37 58"/>
+      <Unknown index="60" dependencies="30 31 33 34 35 36 37 58"/>
+      <Unknown index="61" dependencies="57"/>
+      <Unknown index="62" dependencies="57"/>
+      <Unknown index="63" dependencies="36"/>
+      <Unknown index="64" dependencies="30 31 32 33 34 35 36 37 58"/>
+      <Unknown index="65" dependencies="30 31 32 33 34 35 36 37 58"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="26"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Powertrain" guid="{65321908-d251-d16f-ffa0-4cb12941c69a}" description="Vehicle with engine map, torque converter, 4-speed automatic gearbox with shift schedule, final drive, road load and brake" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="Powertrain" guid="{613d0f14-74df-f12c-0899-4d2ee1946b88}" description="Vehicle with engine map, torque converter, 4-speed automatic gearbox with shift schedule, final drive, road load and brake" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="Powertrain" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Powertrain" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -240,9 +240,9 @@
       <Unknown index="41" dependencies="30 39 41"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
+      <Unknown index="48" dependencies="1 30 39"/>
+      <Unknown index="49" dependencies="2 29 30 39"/>
+      <Unknown index="50" dependencies="39"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="5"/>

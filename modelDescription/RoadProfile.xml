@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RoadProfile" guid="{5ddb32b8-ed0c-735f-d655-f15e4f08b522}" description="Road height and rate under the four wheels of a car at a given speed: step, bump, sine, ISO 8608 random road, chassis twist" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RoadProfile" guid="{042a4100-b537-7906-7baa-29de1d2a7761}" description="Road height and rate under the four wheels of a car at a given speed: step, bump, sine, ISO 8608 random road, chassis twist" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RoadProfile" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RoadProfile" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -147,7 +147,7 @@
       <Unknown index="19" dependencies="10 11"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="24"/>
+      <Unknown index="24" dependencies="10"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="11"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle7Dof" guid="{c986dade-5b09-6421-8e81-65dac88c0b8a}" description="Planar vehicle, 7 DOF (vx, vy, yaw rate, four wheel spins) with quasi-static load transfer" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="14">
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle7Dof" guid="{996a82ff-342d-5086-9a10-fe16a7487b04}" description="Planar vehicle, 7 DOF (vx, vy, yaw rate, four wheel spins) with quasi-static load transfer" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="14">
   <ModelExchange modelIdentifier="Vehicle7Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Vehicle7Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -497,19 +497,19 @@
       <Unknown index="99" dependencies="37 49 61 73 82 83 84 85 86 88 96 97 98"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
+      <Unknown index="104" dependencies="22 23 32 33 34 35 36 37 46 47 48 49 58 59 60 61 70 71 72 73 85 86 88"/>
+      <Unknown index="105" dependencies="22 23 32 33 34 35 36 37 46 47 48 49 58 59 60 61 70 71 72 73 85 86 88"/>
+      <Unknown index="106" dependencies="22 23 32 33 34 35 36 37 46 47 48 49 58 59 60 61 70 71 72 73 85 86 88"/>
+      <Unknown index="107" dependencies="22 23 32 33 34 35 36 37 46 47 48 49 58 59 60 61 70 71 72 73 85 86 88"/>
+      <Unknown index="108" dependencies="22 23 32 33 34 35 36 37 46 47 48 49 58 59 60 61 70 71 72 73 85 86 88"/>
+      <Unknown index="109" dependencies="22 23 32 33 34 35 36 37 46 47 48 49 58 59 60 61 70 71 72 73 85 86 88"/>
+      <Unknown index="110" dependencies="22 23 32 33 34 35 36 37 46 47 48 49 58 59 60 61 70 71 72 73 85 86 88"/>
+      <Unknown index="111" dependencies="84 85 86"/>
+      <Unknown index="112" dependencies="84 85 86"/>
+      <Unknown index="113" dependencies="88"/>
+      <Unknown index="114" dependencies="85 86"/>
+      <Unknown index="115" dependencies="32 33 34 35 37 46 47 49 58 59 61 70 71 73 85 86 88"/>
+      <Unknown index="116" dependencies="32 33 34 35 37 46 47 49 58 59 61 70 71 73 85 86 88"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="28"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="YawRoll3Dof" guid="{a2dee9f2-fa18-7837-a13a-ea51d2b39697}" description="3DOF yaw-roll handling model: lateral velocity, yaw rate and sprung-mass roll, lateral load transfer per axle, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="YawRoll3Dof" guid="{f660c581-2ccd-1e26-c5e6-66ce77588e62}" description="3DOF yaw-roll handling model: lateral velocity, yaw rate and sprung-mass roll, lateral load transfer per axle, path" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="YawRoll3Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="YawRoll3Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -401,13 +401,13 @@
       <Unknown index="70" dependencies="11 13 15 20 21 39 40 46 47 48 68 69"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
+      <Unknown index="77" dependencies="11 13 15 20 21 39 40 68 69"/>
+      <Unknown index="78" dependencies="11 13 15 20 21 39 40 68 69"/>
+      <Unknown index="79" dependencies="69"/>
+      <Unknown index="80" dependencies="11 13 15 20 21 39 40 68 69"/>
+      <Unknown index="81" dependencies="11 21 48"/>
+      <Unknown index="82" dependencies="11 21 48"/>
+      <Unknown index="83" dependencies="20"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="20"/>

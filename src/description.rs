@@ -399,8 +399,8 @@ fn model_structure(interface: &Interface) -> ModelStructure {
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| Unknown { index: i + 1, dependencies: Some(known(v)) })
         .collect();
-    // Derivatives depend on the states and inputs: as measured for a linear model, otherwise on all
-    // of them (no dependencies attribute).
+    // Derivatives depend on the states and inputs: as measured for a linear model or declared by a
+    // nonlinear one, otherwise on all of them (no dependencies attribute).
     let derivatives: Vec<Unknown> = interface
         .variables
         .iter()

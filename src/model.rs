@@ -39,6 +39,12 @@ pub trait Model: Default + Clone + Send + 'static {
     /// Otherwise every derivative is declared to depend on every state and input, and every output
     /// on every state (and on the inputs its variable declares).
     const LINEAR: bool = false;
+    /// For a nonlinear model, the states and Real inputs each derivative reads, by name, in state
+    /// order: whatever it changes with in some regime or for some parameter set, including the
+    /// arguments of a switch it evaluates itself (the brake applied, the vehicle held at rest). They
+    /// become the derivatives' dependencies in <ModelStructure>. None: every state and input (for a
+    /// `LINEAR` model they are measured instead).
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = None;
     /// Number of event indicators `event_indicators` writes.
     const EVENT_INDICATORS: usize = 0;
     /// Default of the `solver_max_step` parameter [s].

@@ -25,6 +25,8 @@ impl<M: Model> ModelInfo<M> {
         variables.extend(states);
         if M::LINEAR {
             super::structure::measure::<M>(&mut variables, &state_references);
+        } else if let Some(dependencies) = M::DERIVATIVE_DEPENDENCIES {
+            super::structure::declare(&mut variables, &state_references, dependencies);
         }
         let (specs, access) = variables.into_iter().map(|v| (v.spec, v.access)).unzip();
         let interface = Interface {

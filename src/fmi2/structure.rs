@@ -1,4 +1,5 @@
-//! The exact dependencies of derivatives and outputs on states and inputs, for models whose
+//! The exact dependencies of derivatives on states and inputs: declared by a nonlinear model
+//! (`Model::DERIVATIVE_DEPENDENCIES`), or, with those of the outputs, measured for a model whose
 //! equations are affine in both (`Model::LINEAR`): each state and each Real input is perturbed once
 //! from a base point, and every derivative and output that changes depends on it. For an affine map
 //! that is exact: a non-zero coefficient always changes the value, a zero one never does. Structure
@@ -7,6 +8,38 @@
 
 use super::instance::{read, Snapshot};
 use crate::model::{Access, Causality, Model, Value, Variable};
+
+/// Sets the dependencies of the derivatives in `table`, whose state variables are `states` (value
+/// references, in state order), from the names in `declared` (one list per state). A name that is
+/// neither a state nor a Real input is a defect of the model's declaration.
+pub fn declare<M: Model>(
+    table: &mut [Variable<Snapshot<M>>],
+    states: &[usize],
+    declared: &[&[&'static str]],
+) {
+    assert_eq!(declared.len(), states.len(), "one dependency list per state");
+    for (i, names) in declared.iter().enumerate() {
+        let mut on_states = Vec::new();
+        let mut on_inputs = Vec::new();
+        for &name in names.iter() {
+            let vr = table.iter().position(|v| v.spec.name == name);
+            match vr {
+                Some(vr) if states.contains(&vr) => on_states.push(vr),
+                Some(vr)
+                    if table[vr].spec.causality == Causality::Input
+                        && matches!(table[vr].access, Access::Real(_)) =>
+                {
+                    on_inputs.push(name)
+                }
+                _ => panic!("derivative {i} depends on `{name}`, which is neither a state nor a Real input"),
+            }
+        }
+        let derivative = table.iter().position(|v| v.spec.derivative_of == Some(states[i])).expect("der(x)");
+        on_states.sort_unstable();
+        table[derivative].spec.state_dependencies = Some(on_states);
+        table[derivative].spec.dependencies = on_inputs;
+    }
+}
 
 /// What one evaluation gives: the derivatives, then every Real output.
 fn evaluate<M: Model>(table: &[Variable<Snapshot<M>>], outputs: &[usize], s: &mut Snapshot<M>) -> Vec<f64> {

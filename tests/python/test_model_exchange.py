@@ -65,23 +65,28 @@ def test_derivative_dependencies_follow_the_equations(model):
     assert declared == EQUATION_DEPENDENCIES[model]
 
 
+#: The models whose equations are affine in states and inputs, so that their output dependencies
+#: are measured exactly (Model::LINEAR).
+LINEAR = {"QuarterCar1Dof", "QuarterCar2Dof", "BouncePitch2Dof", "PitchPlane4Dof", "RollPlane4Dof",
+          "FullCar7Dof"}
+
+
 @pytest.mark.parametrize("fmu", FMUS, ids=IDS)
 def test_outputs_depend_on_the_states_for_model_exchange(fmu):
     """FMI 2.0 section 2.2.8: in Model Exchange an output depends on inputs and continuous states.
     Each output lists the states it depends on (all of them, unless the model is linear and they
-    were found exactly) and no knowns other than states and inputs; the derivatives of a nonlinear
-    model declare no dependencies (they depend on every state and input)."""
+    were found exactly) and no knowns other than states and inputs; every derivative declares its
+    dependencies (measured for a linear model, declared by a nonlinear one; that they hold is
+    test_derivative_dependencies.py)."""
     md = _md(fmu)
     states = {v.derivative.name for v in md.modelVariables if v.derivative is not None}
-    linear = all(u.dependencies is not None for u in md.derivatives) and md.derivatives
     for unknown in md.outputs:
         names = {d.name for d in unknown.dependencies}
         kinds = {d.causality for d in unknown.dependencies if d.name not in states}
         assert kinds <= {"input"}, (unknown.variable.name, kinds)
-        if not linear:
+        if fmu.stem not in LINEAR:
             assert states <= names, (unknown.variable.name, states - names)
-    if not linear:
-        assert all(u.dependencies is None for u in md.derivatives)
+    assert all(u.dependencies is not None for u in md.derivatives)
 
 
 @pytest.mark.parametrize("solver", ["CVode", "Euler"])

@@ -167,6 +167,15 @@ Timing: the controller samples every 1/controller_rate seconds and publishes eac
     const EVENT_INDICATORS: usize = 2;
     const STATE_VARIABLES: &'static [StateVariable] =
         &join_states::<{ POWERTRAIN_STATES + 1 }>(&[&POWERTRAIN_STATE_VARIABLES, &[LEADER_POSITION_STATE]]);
+    /// The powertrain's, with the pedals held between controller samples (its commands change only
+    /// at those time events, so set_speed and time_gap reach no derivative); the leader moves at
+    /// leader_speed.
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
+        &["engine_speed", "vehicle_speed"],
+        &["engine_speed", "vehicle_speed", "road_grade"],
+        &["vehicle_speed"],
+        &["leader_speed"],
+    ]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 60.0, step_size: 0.02 };
     const RESOURCES: &'static [(&'static str, &'static [u8])] = Powertrain::RESOURCES;
 

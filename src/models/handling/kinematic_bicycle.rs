@@ -69,6 +69,13 @@ Steering: the front road-wheel angle is steer_angle + handwheel_angle/steering_r
     const PARAMETER_SOURCE: &'static str = "H1, Rajamani sedan (R. Rajamani, Vehicle Dynamics and Control, ch. 3, p. 52): l_f = 1.1 m, l_r = 1.58 m. Speed 10 m/s, step steer 10 deg, steering ratio 16 and turn_radius_limit 10 km are choices of this FMU.";
     const STATES: usize = 3;
     const STATE_VARIABLES: &'static [StateVariable] = &Path::STATES;
+    /// X' and Y' turn the speed along the course angle by the yaw angle; ψ' = V κ; the sideslip and the
+    /// curvature follow from the steering.
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
+        &["yaw_angle", "vehicle_speed", "steer_angle", "handwheel_angle", "rear_steer_angle"],
+        &["yaw_angle", "vehicle_speed", "steer_angle", "handwheel_angle", "rear_steer_angle"],
+        &["vehicle_speed", "steer_angle", "handwheel_angle", "rear_steer_angle"],
+    ]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 10.0, step_size: 1e-2 };
 
     fn variables() -> Vec<Variable<Self>> {

@@ -20,6 +20,15 @@ impl Path {
         crate::state_variable!("yaw_angle", "rad", "rad/s", "Yaw angle from the earth-fixed X axis to the vehicle x axis, left positive (not wrapped)"),
     ];
 
+    /// What [`Path::rates`] reads, for a vehicle whose forward speed, lateral velocity and yaw rate
+    /// are named longitudinal_speed, lateral_velocity and yaw_rate (states or inputs):
+    /// [X', Y', ψ'] (`Model::DERIVATIVE_DEPENDENCIES`).
+    pub const RATE_DEPENDENCIES: [&'static [&'static str]; 3] = [
+        &["yaw_angle", "longitudinal_speed", "lateral_velocity"],
+        &["yaw_angle", "longitudinal_speed", "lateral_velocity"],
+        &["yaw_rate"],
+    ];
+
     /// d/dt (X, Y, ψ) for yaw angle ψ [rad], body velocities u forward and v to the left [m/s] and yaw
     /// rate r [rad/s]: X' = u cos ψ − v sin ψ, Y' = u sin ψ + v cos ψ, ψ' = r.
     pub fn rates(yaw_angle: f64, forward: f64, lateral: f64, yaw_rate: f64) -> [f64; 3] {

@@ -317,6 +317,18 @@ pub const LATERAL_MOTION_STATES: [StateVariable; 2] = [
     ),
 ];
 
+/// What the lateral and yaw accelerations of the single track read: its velocity states, the forward
+/// speed input (when speed_source = input), the side force and wind, and the steering.
+pub const LATERAL_MOTION_DEPENDENCIES: &[&str] = &[
+    "lateral_velocity",
+    "yaw_rate",
+    "longitudinal_speed",
+    "side_force",
+    "side_wind_speed",
+    "steer_angle",
+    "handwheel_angle",
+];
+
 impl SingleTrack {
     pub fn wheelbase(&self) -> f64 {
         self.cg_to_front_axle + self.cg_to_rear_axle

@@ -242,6 +242,19 @@ fn roll_rate_of_axle(rate: f64, track: f64) -> f64 {
     0.5 * rate * track * track
 }
 
+/// What the lateral, yaw and roll accelerations read: the single track's knowns and the roll motion.
+const YAW_ROLL_DEPENDENCIES: &[&str] = &[
+    "lateral_velocity",
+    "yaw_rate",
+    "roll_angle",
+    "roll_rate",
+    "longitudinal_speed",
+    "side_force",
+    "side_wind_speed",
+    "steer_angle",
+    "handwheel_angle",
+];
+
 impl Model for YawRoll3Dof {
     const IDENTIFIER: &'static str = "YawRoll3Dof";
     const DESCRIPTION: &'static str =
@@ -257,6 +270,17 @@ Steering, speed and disturbances as in Bicycle2Dof: the default experiment is th
     const STATES: usize = 7;
     const STATE_VARIABLES: &'static [StateVariable] =
         &join_states::<7>(&[&LATERAL_MOTION_STATES, &ROLL_STATES, &Path::STATES]);
+    /// The lateral, yaw and roll motion read the single track's knowns and the roll (coupled through
+    /// m_s h and, with a nonlinear tire, through the tire loads); the path as in Bicycle2Dof.
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
+        YAW_ROLL_DEPENDENCIES,
+        YAW_ROLL_DEPENDENCIES,
+        &["roll_rate"],
+        YAW_ROLL_DEPENDENCIES,
+        Path::RATE_DEPENDENCIES[0],
+        Path::RATE_DEPENDENCIES[1],
+        Path::RATE_DEPENDENCIES[2],
+    ]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 5.0, step_size: 1e-3 };
 
     fn variables() -> Vec<Variable<Self>> {

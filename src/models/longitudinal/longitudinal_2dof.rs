@@ -147,6 +147,30 @@ impl Longitudinal2Dof {
     }
 }
 
+/// What the vehicle's and the wheel's accelerations read (`Model::DERIVATIVE_DEPENDENCIES`).
+const MOTION_READS: &[&str] = &[
+    "vehicle_speed",
+    "wheel_speed",
+    "modulated_brake_pressure",
+    "drive_torque",
+    "brake_torque",
+    "road_grade",
+    "head_wind",
+    "friction_scale",
+];
+/// What the rates of the stopping time and distance read: the brake applied, the vehicle held.
+const TRIP_READS: &[&str] = &[
+    "vehicle_speed",
+    "wheel_speed",
+    "modulated_brake_pressure",
+    "brake_pressure",
+    "drive_torque",
+    "brake_torque",
+    "road_grade",
+    "head_wind",
+    "friction_scale",
+];
+
 impl Model for Longitudinal2Dof {
     const IDENTIFIER: &'static str = "Longitudinal2Dof";
     const DESCRIPTION: &'static str =
@@ -169,6 +193,19 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
     const EVENT_INDICATORS: usize = 6;
     const STATE_VARIABLES: &'static [StateVariable] =
         &join_states::<7>(&[&MOTION_STATES, &AbsBrake::STATES, &Standstill::TRIP_STATES]);
+    /// The vehicle and the wheel read the tire (both speeds, grade, friction), the road loads (wind),
+    /// the brake and drive torques, and the same for holding the vehicle at rest; the valve lag its
+    /// own value, the pressure the lag; the distance the speed; the stopping time and distance whether
+    /// the brake is applied (the driver's pressure, brake_torque) and the vehicle is not held.
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
+        MOTION_READS,
+        MOTION_READS,
+        &["lagged_valve_signal"],
+        &["lagged_valve_signal"],
+        &["vehicle_speed"],
+        TRIP_READS,
+        TRIP_READS,
+    ]);
     const MAX_STEP: f64 = 5e-4;
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 5.0, step_size: 1e-3 };
 

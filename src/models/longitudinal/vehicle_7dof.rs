@@ -491,6 +491,55 @@ impl Vehicle7Dof {
     }
 }
 
+/// What the body's and the wheels' accelerations read: every velocity state and every input
+/// (`Model::DERIVATIVE_DEPENDENCIES`).
+const MOTION_READS: &[&str] = &[
+    "longitudinal_speed",
+    "lateral_velocity",
+    "yaw_rate",
+    "wheel_speed_fl",
+    "wheel_speed_fr",
+    "wheel_speed_rl",
+    "wheel_speed_rr",
+    "steer_angle",
+    "handwheel_angle",
+    "drive_torque",
+    "brake_torque",
+    "drive_torque_fl",
+    "brake_torque_fl",
+    "friction_scale_fl",
+    "drive_torque_fr",
+    "brake_torque_fr",
+    "friction_scale_fr",
+    "drive_torque_rl",
+    "brake_torque_rl",
+    "friction_scale_rl",
+    "drive_torque_rr",
+    "brake_torque_rr",
+    "friction_scale_rr",
+];
+/// What the rates of the stopping time and distance read: the velocities (at rest exactly) and the
+/// torques (a brake applied, the brakes holding).
+const TRIP_READS: &[&str] = &[
+    "longitudinal_speed",
+    "lateral_velocity",
+    "yaw_rate",
+    "wheel_speed_fl",
+    "wheel_speed_fr",
+    "wheel_speed_rl",
+    "wheel_speed_rr",
+    "drive_torque",
+    "brake_torque",
+    "drive_torque_fl",
+    "brake_torque_fl",
+    "drive_torque_fr",
+    "brake_torque_fr",
+    "drive_torque_rl",
+    "brake_torque_rl",
+    "drive_torque_rr",
+    "brake_torque_rr",
+];
+
 impl Model for Vehicle7Dof {
     const IDENTIFIER: &'static str = "Vehicle7Dof";
     const DESCRIPTION: &'static str =
@@ -515,6 +564,25 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         &WHEEL_STATES,
         &Path::STATES,
         &Standstill::TRIP_STATES,
+    ]);
+    /// The body and the wheels read the slips (velocities, steering, friction) and the torques,
+    /// which also decide whether the brakes hold the vehicle at rest; the path turns (v_x, v_y) by
+    /// ψ; the distance reads the speed; the stopping time and distance whether a brake is applied
+    /// and the vehicle is not held.
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
+        MOTION_READS,
+        MOTION_READS,
+        MOTION_READS,
+        MOTION_READS,
+        MOTION_READS,
+        MOTION_READS,
+        MOTION_READS,
+        Path::RATE_DEPENDENCIES[0],
+        Path::RATE_DEPENDENCIES[1],
+        Path::RATE_DEPENDENCIES[2],
+        &["longitudinal_speed", "lateral_velocity"],
+        TRIP_READS,
+        TRIP_READS,
     ]);
     const MAX_STEP: f64 = 2e-4;
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 8.0, step_size: 1e-3 };

@@ -456,6 +456,13 @@ Built-in test: test_throttle (60 %) is added to the throttle input from test_thr
     /// Engine-speed limits, shift schedule.
     const EVENT_INDICATORS: usize = 2;
     const STATE_VARIABLES: &'static [StateVariable] = &POWERTRAIN_STATE_VARIABLES;
+    /// The engine reads its torque map (throttle) and the converter (both speeds); the vehicle the
+    /// converter, the brake and the road loads (grade); the distance the speed.
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
+        &["engine_speed", "vehicle_speed", "throttle"],
+        &["engine_speed", "vehicle_speed", "brake", "road_grade"],
+        &["vehicle_speed"],
+    ]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 30.0, step_size: 0.01 };
     const RESOURCES: &'static [(&'static str, &'static [u8])] = &TABLE_FILES;
 
