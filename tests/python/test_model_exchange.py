@@ -124,3 +124,20 @@ def test_model_exchange_agrees_with_cosimulation(model):
               {n: (d, 1e-6, "of range") for n, d in worst.items()})
     bad = {n: d for n, d in worst.items() if d > 1e-6}
     assert not bad, bad
+
+
+def test_readme_model_table_matches_the_model_descriptions():
+    """The README's model table (its "Models" section) lists every FMU with the number of continuous
+    states and event indicators of its modelDescription.xml, and both interfaces."""
+    readme = (fh.REPO / "README.md").read_text()
+    section = readme.split("## Models\n", 1)[1].split("\n## ", 1)[0]
+    rows = {cells[0]: cells for cells in
+            ([c.strip() for c in line.strip("|").split("|")] for line in section.splitlines()
+             if line.startswith("| ") and not line.startswith("| FMU"))}
+    assert set(rows) == {p.stem for p in FMUS}
+    for fmu in FMUS:
+        md = _md(fmu)
+        _, _, states, indicators, interfaces = rows[fmu.stem]
+        assert int(states) == len(md.derivatives), fmu.stem
+        assert int(indicators) == md.numberOfEventIndicators, fmu.stem
+        assert interfaces == "Co-Simulation + Model Exchange", fmu.stem
