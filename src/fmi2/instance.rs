@@ -193,6 +193,15 @@ fn lookup<M>(info: &ModelInfo<M>, vr: u32) -> Outcome<(usize, &VariableSpec)> {
 }
 
 /// A Real value about to be returned at time `t`: a non-finite one is refused, naming the variable.
+/// The f64 at `offset` inside `data`.
+fn inline_real<M>(data: &Snapshot<M>, offset: usize) -> f64 {
+    debug_assert!(offset + std::mem::size_of::<f64>() <= std::mem::size_of::<Snapshot<M>>());
+    // SAFETY: `offset` is a RealSlot::Inline of this model: the place of an f64 field of every
+    // Snapshot<M> (found from a field-path accessor, see `real_slots`), so it is in bounds,
+    // aligned and initialized, and the shared borrow keeps it from being written meanwhile.
+    unsafe { std::ptr::from_ref(data).cast::<u8>().add(offset).cast::<f64>().read() }
+}
+
 fn finite(spec: &VariableSpec, value: f64, t: f64) -> Outcome<f64> {
     if value.is_finite() {
         Ok(value)
@@ -288,8 +297,14 @@ impl<M: Model> Instance<M> {
     /// Called whenever time, states, inputs, parameters or discrete state may have changed: outputs
     /// and breakpoints are derived afresh when next needed.
     pub(super) fn data_changed(&mut self) {
-        self.outputs_valid = false;
+        self.states_changed();
         self.breakpoints.set(None);
+    }
+
+    /// Only the time or the continuous states changed: the outputs are stale, the breakpoints are
+    /// not (they depend on parameters, inputs and discrete states alone).
+    pub(super) fn states_changed(&mut self) {
+        self.outputs_valid = false;
     }
 
     /// `Model::next_breakpoint(after)`, answered from the last query while the model is unchanged.
@@ -488,41 +503,28 @@ impl<M: Model> Instance<M> {
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Outcome {
         self.require(READABLE)?;
         self.refresh()?;
-        let info = Arc::clone(&self.info);
+        let slot = |vr: u32| self.info.real_slots.get(vr as usize).copied();
+        if vrs.iter().any(|&vr| slot(vr) == Some(RealSlot::Derivative)) {
+            self.refresh_derivatives()?;
+        }
+        // The table is read while the snapshot is: two fields, borrowed apart (no Arc clone per call).
+        let (info, data) = (&*self.info, &mut self.data);
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let (index, spec) = lookup(&info, vr)?;
+            let (index, spec) = lookup(info, vr)?;
             let read = match info.real_slots[index] {
-                RealSlot::Inline(offset) => Some(self.inline_real(offset)),
-                RealSlot::Derivative => {
-                    self.refresh_derivatives()?;
-                    self.accessor_real(index)
-                }
-                RealSlot::Accessor => self.accessor_real(index),
+                RealSlot::Inline(offset) => Some(inline_real(data, offset)),
+                RealSlot::Derivative | RealSlot::Accessor => match &info.access[index] {
+                    Access::Real(field) => Some(*field(data)),
+                    _ => None,
+                },
                 RealSlot::NotReal => None,
             };
             let Some(read) = read else {
                 return Self::check_type(spec, vr, "Real");
             };
-            *value = finite(spec, read, self.data.time)?;
+            *value = finite(spec, read, data.time)?;
         }
         Ok(())
-    }
-
-    /// The f64 at `offset` inside the snapshot.
-    fn inline_real(&self, offset: usize) -> f64 {
-        debug_assert!(offset + std::mem::size_of::<f64>() <= std::mem::size_of::<Snapshot<M>>());
-        // SAFETY: `offset` is a RealSlot::Inline of this model: the place of an f64 field of every
-        // Snapshot<M> (found from a field-path accessor, see `real_slots`), so it is in bounds,
-        // aligned and initialized, and `&self` keeps it from being written meanwhile.
-        unsafe { std::ptr::from_ref(&self.data).cast::<u8>().add(offset).cast::<f64>().read() }
-    }
-
-    /// A Real variable read through its accessor (None if it is not a Real).
-    fn accessor_real(&mut self, index: usize) -> Option<f64> {
-        match &self.info.access[index] {
-            Access::Real(field) => Some(*field(&mut self.data)),
-            _ => None,
-        }
     }
 
     /// Why this variable may not be set now, if it may not.
@@ -634,6 +636,8 @@ impl<M: Model> Instance<M> {
             ));
         }
         let start = self.data.time;
+        // Queried in time order, so that one answer of the breakpoint memo serves the whole step.
+        let at_breakpoint = self.is_breakpoint(start);
         let (end, result) = match self.stop_time {
             Some(stop) if current + h > stop && !clock::same_instant(current + h, stop) => {
                 (stop, StepResult::Discard)
@@ -643,7 +647,7 @@ impl<M: Model> Instance<M> {
         };
         self.check_step_bounds(start, end, h)?;
         self.input_event(start);
-        if self.is_breakpoint(start) {
+        if at_breakpoint {
             self.data.model.sample_inputs(start);
             self.data_changed();
         }
@@ -666,13 +670,14 @@ impl<M: Model> Instance<M> {
 
     /// `t` replaced by the model breakpoint or substep tick it is the same instant as, if any.
     pub(super) fn snap(&self, t: f64) -> f64 {
-        match self.breakpoint_at(t) {
-            Some(b) => b,
-            None if M::STATES > 0 && self.substep_clock().is_tick(t) => {
-                self.substep_clock().tick(self.substep_clock().count(t))
-            }
-            _ => t,
+        if let Some(b) = self.breakpoint_at(t) {
+            return b;
         }
+        if M::STATES == 0 {
+            return t;
+        }
+        let clock = self.substep_clock();
+        clock::snap(t, clock.tick(clock.count(t)))
     }
 
     /// Whether `t` is a model breakpoint.
@@ -724,7 +729,7 @@ impl<M: Model> Instance<M> {
     /// logic runs at the breakpoints and sign changes.
     /// Models without continuous states skip the ticks and only visit their breakpoints.
     fn integrate(&mut self, start: f64, end: f64) -> Outcome {
-        self.data_changed();
+        self.states_changed();
         let clock = self.substep_clock();
         let mut t = start;
         let mut visited = 0.0;

@@ -90,7 +90,7 @@ impl<M: Model> Instance<M> {
         }
         self.data.time = t;
         self.data.last_successful_time = t;
-        self.data_changed();
+        self.states_changed();
         Ok(())
     }
 
@@ -109,7 +109,7 @@ impl<M: Model> Instance<M> {
             return Err(format!("state {} = {} is not finite", M::STATE_VARIABLES[i].name, x[i]));
         }
         self.data.x.copy_from_slice(x);
-        self.data_changed();
+        self.states_changed();
         Ok(())
     }
 
