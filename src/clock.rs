@@ -44,7 +44,9 @@ impl Clock {
 
     /// The number of the last tick at or before `t` (a tick within the resolution counts as reached).
     pub fn count(&self, t: f64) -> i64 {
-        let mut k = ((t - self.origin) / self.period).floor() as i64;
+        // Truncation, not floor (a libm call on baseline x86_64, on the path of every step): for a
+        // negative quotient it is one too high, which the check below corrects like any rounding.
+        let mut k = ((t - self.origin) / self.period) as i64;
         if same_instant(self.tick(k + 1), t) || self.tick(k + 1) < t {
             k += 1;
         } else if self.tick(k) > t && !same_instant(self.tick(k), t) {

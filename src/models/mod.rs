@@ -9,6 +9,7 @@ pub mod ranges;
 pub mod ride;
 pub mod road;
 pub mod tire;
+pub mod trig;
 
 use crate::fmi2::ModelInfo;
 use crate::interface::Interface;

@@ -38,6 +38,9 @@ pub struct SlipCurves {
     pub values: Vec<Vec<f64>>,
     /// The slip nodes where the curve at some load node changes slope (found once, by `new`).
     kinks: Vec<f64>,
+    /// The node spacing if the nodes are equally spaced (to 1e-9 of it): the interval of a slip is
+    /// then found by one division instead of a search.
+    uniform_step: Option<f64>,
 }
 
 /// The tables of one tire.
@@ -90,7 +93,29 @@ impl SlipCurves {
     /// The curves through `values[i][j]` at `slips[i]` (strictly increasing, two or more).
     pub fn new(slips: Vec<f64>, values: Vec<Vec<f64>>) -> Self {
         let kinks = kinks(&slips, &values);
-        SlipCurves { slips, values, kinks }
+        let step = (slips[slips.len() - 1] - slips[0]) / (slips.len() - 1) as f64;
+        let uniform =
+            slips.iter().enumerate().all(|(i, &s)| (s - (slips[0] + i as f64 * step)).abs() <= 1e-9 * step);
+        SlipCurves { slips, values, kinks, uniform_step: uniform.then_some(step) }
+    }
+
+    /// Index i of the interval [slips[i], slips[i+1]] that holds `slip` (inside the axis): the last
+    /// node at or below it, as [`interval`] finds it.
+    fn slip_interval(&self, slip: f64) -> usize {
+        let slips = &self.slips;
+        let Some(step) = self.uniform_step else {
+            return interval(slips, slip);
+        };
+        let last = slips.len() - 2;
+        let i = (((slip - slips[0]) / step) as usize).min(last);
+        // The division may round across a node: one node either way.
+        if i < last && slips[i + 1] <= slip {
+            i + 1
+        } else if i > 0 && slip < slips[i] {
+            i - 1
+        } else {
+            i
+        }
     }
 
     /// An event indicator for the kinks in slip: the distance [1] from `slip` to the nearest kink,
@@ -118,7 +143,7 @@ impl SlipCurves {
     pub fn value(&self, loads: &[f64], slip: f64, load: f64) -> f64 {
         let slips = &self.slips;
         let s = slip.clamp(slips[0], slips[slips.len() - 1]);
-        let i = interval(slips, s);
+        let i = self.slip_interval(s);
         let t = (s - slips[i]) / (slips[i + 1] - slips[i]);
         let at_node = |j: usize| blend(self.values[i][j], self.values[i + 1][j], t);
         let last = loads.len() - 1;
@@ -352,6 +377,22 @@ mod tests {
         );
         let wet = tire.contact_forces(&TireInput { friction: 0.5, vertical_load: 3000.0, ..at(0.05, 0.0) });
         assert_eq!(wet.longitudinal, 0.5 * 190.0, "similarity: slip 0.05/0.5 = 0.1 on the μ_ref curve");
+    }
+
+    /// On equally spaced nodes the interval comes from one division; it is the interval the search
+    /// finds, at the nodes themselves, one ulp either side of them and between them.
+    #[test]
+    fn uniform_nodes_find_the_searched_interval() {
+        let slips: Vec<f64> = (0..=40).map(|k| -1.0 + 0.05 * k as f64).collect();
+        let curves = SlipCurves::new(slips.clone(), slips.iter().map(|&s| vec![s, 2.0 * s]).collect());
+        assert!(curves.uniform_step.is_some());
+        let uneven = SlipCurves::new(vec![0.0, 0.1, 0.3], vec![vec![0.0]; 3]);
+        assert!(uneven.uniform_step.is_none());
+        let mut probes: Vec<f64> = slips.iter().flat_map(|&s| [s.next_down(), s, s.next_up()]).collect();
+        probes.extend((0..2000).map(|k| -1.0 + 1e-3 * k as f64 + 3.7e-4));
+        for s in probes.into_iter().map(|s| s.clamp(-1.0, 1.0)) {
+            assert_eq!(curves.slip_interval(s), interval(&slips, s), "slip {s:e}");
+        }
     }
 
     /// Every problem is named with file and line.

@@ -19,6 +19,7 @@ use super::road_load::{Aerodynamics, TireSetup};
 use super::wheel::{Standstill, Wheel, WheelBrake};
 use crate::model::{Experiment, Model, StateVariable, Variable};
 use crate::models::join_states;
+use crate::models::trig::HeldSinCos;
 use crate::units::STANDARD_GRAVITY;
 use crate::units::{FOOT, POUND_FORCE_FOOT, PSI, SLUG};
 
@@ -62,6 +63,7 @@ pub struct Longitudinal2Dof {
     brake_pressure: f64,
     /// Road grade θ [rad], uphill positive.
     road_grade: f64,
+    road_grade_trig: HeldSinCos,
     head_wind: f64,
     friction_scale: f64,
     // discrete states
@@ -111,8 +113,9 @@ struct Balance {
 impl Longitudinal2Dof {
     fn balance(&self, t: f64, x: &[f64]) -> Balance {
         let (v, omega, r) = (x[SPEED], x[WHEEL_SPEED], self.wheel.radius);
-        let load = self.load_share * self.mass * STANDARD_GRAVITY * self.road_grade.cos();
-        let grade = self.mass * STANDARD_GRAVITY * self.road_grade.sin();
+        let (sin, cos) = self.road_grade_trig.of(self.road_grade);
+        let load = self.load_share * self.mass * STANDARD_GRAVITY * cos;
+        let grade = self.mass * STANDARD_GRAVITY * sin;
         let slip = self.tire.longitudinal_slip(omega * r, v);
         let forces = self.tire.forces(load, slip, 0.0, v, self.friction_scale);
         let commanded_pressure = self.brake_pressure + self.test_brake.at(t);

@@ -14,6 +14,7 @@ use super::driveline::{ShiftState, Tables, GEARS, TABLE_FILES};
 use crate::model::{Experiment, Lens, Model, StateVariable, Variable};
 use crate::models::limits;
 use crate::models::ranges::{Limits, Within, INERTIA, LENGTH, MASS, MAX_SPEED};
+use crate::models::trig::HeldSinCos;
 use crate::tire::RollingResistance;
 use crate::units::STANDARD_GRAVITY;
 use crate::units::{FOOT, MILE_PER_HOUR, POUND_FORCE, POUND_FORCE_FOOT, RPM};
@@ -102,6 +103,7 @@ pub struct Powertrain {
     throttle: f64,
     brake: f64,
     road_grade: f64,
+    road_grade_trig: HeldSinCos,
     /// Built-in throttle step added to the throttle input from test_throttle_start on.
     test_throttle: f64,
     test_throttle_start: f64,
@@ -159,9 +161,10 @@ impl Powertrain {
         let brake_torque =
             pedals.brake * self.max_brake_torque * (4.0 * speed / self.low_speed_threshold).tanh();
         let m = self.vehicle_mass;
-        let rolling = self.rolling_resistance.force(m * STANDARD_GRAVITY * self.road_grade.cos(), speed);
+        let (sin, cos) = self.road_grade_trig.of(self.road_grade);
+        let rolling = self.rolling_resistance.force(m * STANDARD_GRAVITY * cos, speed);
         let aero = -0.5 * self.air_density * self.drag_coefficient * self.frontal_area * speed * speed.abs();
-        let grade = -m * STANDARD_GRAVITY * self.road_grade.sin();
+        let grade = -m * STANDARD_GRAVITY * sin;
         Outputs {
             throttle,
             engine_speed,
