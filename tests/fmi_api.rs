@@ -288,6 +288,22 @@ fn steps_are_checked_against_the_instance_time() {
     slave.do_step(0.2345, 1e-7).unwrap();
 }
 
+/// One fmi2DoStep takes at most 1e6 substeps: at solver_max_step = 1e-6 s a step of 1 s is the
+/// limit, one of 1.5 s is refused with the number of substeps it would need.
+#[test]
+fn a_step_needing_more_than_a_million_substeps_is_refused() {
+    let fmu = open("QuarterCar1Dof");
+    let mut slave = fmu.instantiate("test", true).unwrap();
+    slave.set_real(&[fmu.vr("solver_max_step")], &[1e-6]).unwrap();
+    slave.initialize(0.0, None).unwrap();
+    assert_eq!(slave.do_step_status(0.0, 1.5), FMI2_ERROR);
+    assert!(logged(&slave, &["needs 1.5e6 substeps", "at most 1e6 per fmi2DoStep"]));
+    let mut slave = fmu.instantiate("test", true).unwrap();
+    slave.set_real(&[fmu.vr("solver_max_step")], &[1e-6]).unwrap();
+    slave.initialize(0.0, None).unwrap();
+    slave.do_step(0.0, 1.0).unwrap();
+}
+
 #[test]
 fn unsupported_functions_say_so() {
     let fmu = open("QuarterCar2Dof");

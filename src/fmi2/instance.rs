@@ -708,8 +708,9 @@ impl<M: Model> Instance<M> {
                 clock::resolution(end)
             ));
         }
-        let substeps = ((end - start) / max_step).ceil();
-        if substeps > MAX_SUBSTEPS_PER_STEP {
+        // ceil(q) > N exactly when q > N for a whole N; ceil (a libm call) only for the message.
+        if (end - start) / max_step > MAX_SUBSTEPS_PER_STEP {
+            let substeps = ((end - start) / max_step).ceil();
             return Err(format!(
                 "communicationStepSize {h} s needs {substeps:e} substeps of solver_max_step = {max_step} s; \
                  at most {MAX_SUBSTEPS_PER_STEP:e} per fmi2DoStep: use shorter communication steps or a longer solver_max_step"
