@@ -14,7 +14,7 @@
 //! ```
 //!
 //! The loads depend on the accelerations they produce: the pair (a_x, a_y) is solved (Newton's method
-//! with each tire's slope dF/dFz, from the previous substep's solution) in every evaluation.
+//! with secant slopes dF/dFz per tire, from the previous substep's value) in every evaluation.
 
 use super::brake::TestBrake;
 use super::road_load::{Aerodynamics, TireSetup, VehicleTire};
@@ -92,9 +92,6 @@ const FORCE_INPUTS: [&str; 6] = [
 /// Solution of the load transfer: tolerance on the accelerations [m/s²], iteration limit.
 const LOAD_TRANSFER_TOLERANCE: f64 = 1e-9;
 const LOAD_TRANSFER_ITERATIONS: usize = 60;
-/// Tolerance [m/s²] at the end of a substep, where the outputs are read and the next iteration starts
-/// (round-off of the accelerations is ~1e-15 m/s²).
-const SETTLED_LOAD_TRANSFER_TOLERANCE: f64 = 1e-12;
 
 /// One corner: its inputs, brake state and outputs.
 #[derive(Debug, Clone, Default)]
@@ -207,25 +204,23 @@ pub struct Vehicle7Dof {
     aerodynamic_drag: f64,
 }
 
-/// One wheel at one instant: position (x_i, y_i) from the CG [m], steer sine and cosine, and the tire
-/// input without its load.
+/// One wheel at one instant: position (x_i, y_i) from the CG [m], steer sine and cosine, the tire input
+/// without its load, and the tire's preparation of those slips.
 struct WheelKinematics {
     position: (f64, f64),
     sin: f64,
     cos: f64,
     input: TireInput,
+    prepared: PreparedSlip,
 }
 
 /// Loads [N] of assumed accelerations, the tire forces under them and the accelerations (a_x, a_y)
 /// [m/s²] they produce.
 struct PlanarForces {
     loads: [f64; 4],
-    assumed: [f64; 2],
     tires: [LoadedForces; 4],
     /// Each tire's force in body axes [N].
     body: [[f64; 2]; 4],
-    /// Each tire's dF/dFz in body axes [1], where its model gives it (the Magic Formula).
-    load_slopes: [Option<[f64; 2]>; 4],
     acceleration: [f64; 2],
 }
 
@@ -245,9 +240,6 @@ struct Motion {
     /// a_x, a_y [m/s²] and r' [rad/s²].
     acceleration: [f64; 2],
     yaw_acceleration: f64,
-    /// The accelerations [m/s²] whose loads the forces are evaluated at (within the iteration's
-    /// tolerance of `acceleration`).
-    assumed: [f64; 2],
     /// Applied brake and wheel torques except the brake [N m].
     brakes: [f64; 4],
     free_torques: [f64; 4],
@@ -307,7 +299,7 @@ impl Vehicle7Dof {
         (drive, brake)
     }
 
-    /// The wheels at state `x`: kinematics and slips.
+    /// The wheels at state `x`: kinematics, slips and the tire's load-independent preparation.
     fn wheels(&self, steer: f64, x: &[f64]) -> [WheelKinematics; 4] {
         let (vx, vy, r) = (x[VX], x[VY], x[YAW_RATE]);
         let steered = steer.sin_cos();
@@ -319,64 +311,40 @@ impl Vehicle7Dof {
             let slip = self.tire.longitudinal_slip(x[WHEELS + i] * self.wheel.radius, wheel_forward);
             let slip_angle = self.tire.slip_angle(wheel_forward, wheel_lateral);
             let input = self.tire.input(0.0, slip, slip_angle, wheel_forward, self.corners[i].friction_scale);
-            WheelKinematics { position: (xi, yi), sin, cos, input }
+            let prepared = self.tire.tire.model.prepare(&input);
+            WheelKinematics { position: (xi, yi), sin, cos, input, prepared }
         })
     }
 
     /// Tire forces at the loads of assumed accelerations `assumed`, and the accelerations (a_x, a_y)
-    /// [m/s²] they produce; `prepared` is the tire's load-independent part of each wheel's slips.
-    fn planar_forces(
-        &self,
-        wheels: &[WheelKinematics; 4],
-        prepared: &[PreparedSlip; 4],
-        drag: f64,
-        assumed: [f64; 2],
-    ) -> PlanarForces {
+    /// [m/s²] they produce.
+    fn planar_forces(&self, wheels: &[WheelKinematics; 4], drag: f64, assumed: [f64; 2]) -> PlanarForces {
         let loads = self.loads(assumed);
         let (mut force_x, mut force_y) = (-drag, 0.0);
         let mut body = [[0.0; 2]; 4];
-        let mut load_slopes = [None; 4];
         let tires = std::array::from_fn(|i| {
             let w = &wheels[i];
-            let input = TireInput { vertical_load: loads[i], ..w.input };
-            let loaded = self.tire.tire.model.at_load(&prepared[i], &input);
-            let to_body = |(fx, fy): (f64, f64)| [fx * w.cos - fy * w.sin, fx * w.sin + fy * w.cos];
-            body[i] = to_body(loaded.planar());
-            if let LoadedForces::MagicFormula(l) = &loaded {
-                load_slopes[i] = Some(to_body((l.longitudinal_load_slope, l.lateral_load_slope)));
-            }
+            let loaded =
+                self.tire.tire.model.at_load(&w.prepared, &TireInput { vertical_load: loads[i], ..w.input });
+            let (fx, fy) = loaded.planar();
+            body[i] = [fx * w.cos - fy * w.sin, fx * w.sin + fy * w.cos];
             force_x += body[i][0];
             force_y += body[i][1];
             loaded
         });
-        let acceleration = [force_x / self.mass, force_y / self.mass];
-        PlanarForces { loads, assumed, tires, body, load_slopes, acceleration }
+        PlanarForces { loads, tires, body, acceleration: [force_x / self.mass, force_y / self.mass] }
     }
 
     /// The motion with loads consistent with the accelerations they produce: the root of
     /// g(a) = A(a) − a, with A the accelerations that the loads of assumed accelerations a produce,
-    /// found by Newton's method from the previous substep's solution. A is linear in each tire's
+    /// found by Newton's method from the previous substep's accelerations. A is linear in each tire's
     /// force and the loads are linear in a, so dA/da = (1/m) Σ dF_i/dFz_i ⊗ dFz_i/da needs only one
-    /// slope per tire: the Magic Formula's own derivative (usually two evaluations in all: the start
-    /// and one Newton step), for the other models F_i/Fz_i for the first step, then the secant through
-    /// that tire's last two loads. Only Fx and Fy enter A: the aligning moments are completed once, at
-    /// the solution.
+    /// slope per tire: F_i/Fz_i for the first step, then the secant through that tire's last two loads
+    /// (two or three evaluations where a 2-D secant update took three to five). Only Fx and Fy enter A:
+    /// the aligning moments are completed once, at the solution.
     fn motion(&self, t: f64, x: &[f64]) -> Motion {
-        let key = self.motion_key(t, x);
-        if let Some((last, motion)) = self.last_motion.get() {
-            if last == key {
-                return motion;
-            }
-        }
-        let motion = self.solve_motion(t, self.steering.at(t), x);
-        self.last_motion.set(Some((key, motion)));
-        motion
-    }
-
-    /// The key of the motion at time `t` and state `x` (from the current iteration start).
-    fn motion_key(&self, t: f64, x: &[f64]) -> MotionKey {
-        let mut key = [0.0; 23];
         let steer = self.steering.at(t);
+        let mut key = [0.0; 23];
         key[0] = steer;
         for i in 0..4 {
             (key[1 + 2 * i], key[2 + 2 * i]) = self.torques(t, i);
@@ -385,67 +353,39 @@ impl Vehicle7Dof {
         key[13] = self.tire.friction;
         key[14..21].copy_from_slice(&x[VX..WHEELS + 4]);
         key[21..23].copy_from_slice(&self.load_transfer_start);
-        key.map(f64::to_bits)
-    }
-
-    /// The motion at time `t` and state `x` with its load transfer solved to
-    /// [`SETTLED_LOAD_TRANSFER_TOLERANCE`] from the current start: the kept motion if it is that one,
-    /// otherwise solved afresh (and not kept, as the derivatives use [`Self::motion`]).
-    fn settled_motion(&self, t: f64, x: &[f64]) -> Motion {
-        match self.last_motion.get() {
-            Some((key, kept)) if Self::settled(&kept) && key == self.motion_key(t, x) => kept,
-            _ => self.solve_motion_within(t, self.steering.at(t), x, SETTLED_LOAD_TRANSFER_TOLERANCE),
+        let key = key.map(f64::to_bits);
+        if let Some((last, motion)) = self.last_motion.get() {
+            if last == key {
+                return motion;
+            }
         }
-    }
-
-    /// [`Self::settled_motion`] at the end of a substep, where the next load-transfer iteration starts
-    /// at its solution. It is kept for that new start: a solve from there stops at once, with the same
-    /// forces, so the next substep's first stage and the outputs cost nothing.
-    fn settle_motion(&mut self, t: f64, x: &[f64]) -> Motion {
-        let motion = self.settled_motion(t, x);
-        self.load_transfer_start = motion.assumed;
-        if Self::settled(&motion) {
-            self.last_motion.set(Some((self.motion_key(t, x), motion)));
-        }
+        let motion = self.solve_motion(t, steer, x);
+        self.last_motion.set(Some((key, motion)));
         motion
-    }
-
-    /// The load transfer of `motion` is solved to [`SETTLED_LOAD_TRANSFER_TOLERANCE`].
-    fn settled(motion: &Motion) -> bool {
-        Self::converged(motion.acceleration, motion.assumed, SETTLED_LOAD_TRANSFER_TOLERANCE)
-    }
-
-    /// The accelerations `produced` by the loads of `assumed` are within `tolerance` [m/s²] of these.
-    fn converged(produced: [f64; 2], assumed: [f64; 2], tolerance: f64) -> bool {
-        (produced[0] - assumed[0]).abs().max((produced[1] - assumed[1]).abs()) <= tolerance
     }
 
     /// [`Self::motion`] computed afresh.
     fn solve_motion(&self, t: f64, steer: f64, x: &[f64]) -> Motion {
-        self.solve_motion_within(t, steer, x, LOAD_TRANSFER_TOLERANCE)
-    }
-
-    /// The motion with its load transfer solved to `tolerance` [m/s²] from the current start.
-    fn solve_motion_within(&self, t: f64, steer: f64, x: &[f64], tolerance: f64) -> Motion {
         let wheels = self.wheels(steer, x);
-        let prepared = wheels.each_ref().map(|w| self.tire.tire.model.prepare(&w.input));
         let drag = self.aero.drag(x[VX], 0.0);
-        let mut forces = self.planar_forces(&wheels, &prepared, drag, self.load_transfer_start);
-        // dF_i/dFz_i per tire in body axes [1]: the model's own, or the forces' proportion to the load
-        // to start with, then secants through the last two loads of that tire.
+        let mut assumed = self.load_transfer_start;
+        let mut forces = self.planar_forces(&wheels, drag, assumed);
+        let residual = |f: &PlanarForces, a: [f64; 2]| [f.acceleration[0] - a[0], f.acceleration[1] - a[1]];
+        let mut g = residual(&forces, assumed);
+        // dF_i/dFz_i per tire in body axes [1]: the forces' proportion to the load to start with, then
+        // secants through the last two loads of that tire.
         let mut slopes: [[f64; 2]; 4] = std::array::from_fn(|i| {
             let load = forces.loads[i];
-            match forces.load_slopes[i] {
-                Some(slope) => slope,
-                None if load > 0.0 => [forces.body[i][0] / load, forces.body[i][1] / load],
-                None => [0.0; 2],
+            if load > 0.0 {
+                [forces.body[i][0] / load, forces.body[i][1] / load]
+            } else {
+                [0.0; 2]
             }
         });
         for _ in 0..LOAD_TRANSFER_ITERATIONS {
-            if Self::converged(forces.acceleration, forces.assumed, tolerance) {
+            if g[0].abs().max(g[1].abs()) <= LOAD_TRANSFER_TOLERANCE {
                 break;
             }
-            let g = [forces.acceleration[0] - forces.assumed[0], forces.acceleration[1] - forces.assumed[1]];
             // Newton step on g with dg/da = (1/m) Σ slope_i ⊗ dFz_i/da − I (row-major).
             let mut jacobian = [-1.0, 0.0, 0.0, -1.0];
             for (i, slope) in slopes.iter().enumerate() {
@@ -466,13 +406,11 @@ impl Vehicle7Dof {
             } else {
                 g
             };
-            let assumed = [forces.assumed[0] + step[0], forces.assumed[1] + step[1]];
-            let next = self.planar_forces(&wheels, &prepared, drag, assumed);
+            assumed = [assumed[0] + step[0], assumed[1] + step[1]];
+            let next = self.planar_forces(&wheels, drag, assumed);
             for (i, slope) in slopes.iter_mut().enumerate() {
                 let change = next.loads[i] - forces.loads[i];
-                if let Some(own) = next.load_slopes[i] {
-                    *slope = own;
-                } else if change != 0.0 {
+                if change != 0.0 {
                     *slope = [
                         (next.body[i][0] - forces.body[i][0]) / change,
                         (next.body[i][1] - forces.body[i][1]) / change,
@@ -480,29 +418,18 @@ impl Vehicle7Dof {
                 }
             }
             forces = next;
+            g = residual(&forces, assumed);
         }
-        self.complete(t, steer, &wheels, &prepared, &forces)
+        self.complete(t, steer, &wheels, &forces)
     }
 
     /// Aligning moments, rolling resistance, the yaw acceleration and the wheel torques of a solution.
-    fn complete(
-        &self,
-        t: f64,
-        steer: f64,
-        wheels: &[WheelKinematics; 4],
-        prepared: &[PreparedSlip; 4],
-        forces: &PlanarForces,
-    ) -> Motion {
-        let mut motion = Motion {
-            steer,
-            loads: forces.loads,
-            acceleration: forces.acceleration,
-            assumed: forces.assumed,
-            ..Motion::default()
-        };
+    fn complete(&self, t: f64, steer: f64, wheels: &[WheelKinematics; 4], forces: &PlanarForces) -> Motion {
+        let mut motion =
+            Motion { steer, loads: forces.loads, acceleration: forces.acceleration, ..Motion::default() };
         let mut moment = 0.0;
         for (i, w) in wheels.iter().enumerate() {
-            let contact = self.tire.tire.model.complete(&prepared[i], &forces.tires[i]);
+            let contact = self.tire.tire.model.complete(&w.prepared, &forces.tires[i]);
             let load = forces.loads[i].max(0.0);
             let tire = TireForces {
                 longitudinal: contact.longitudinal,
@@ -621,7 +548,7 @@ impl Model for Vehicle7Dof {
 
 Body: m (vx' - vy r) = sum Fx_b - F_aero, m (vy' + vx r) = sum Fy_b, Iz r' = sum (x_i Fy_b,i - y_i Fx_b,i) + sum Mz_i, with the tire forces rotated from wheel into body axes by the steer angle of the front wheels (parallel steering: both front wheels turn by the road-wheel angle). Wheels: I_w omega_i' = T_drive,i - T_b,i sgn(omega_i) - r Fx_i + r F_rr,i, rolling resistance as a moment on the wheel. The slips are computed in wheel axes from the wheel-centre velocity (vx - y_i r, vy + x_i r): kappa = (r omega - v_cx)/max(|v_cx|, low_speed_threshold), alpha = atan(v_cy/max(|v_cx|, low_speed_threshold)) (ISO signs); the tire model (tire_model) and its rolling resistance come from the tire library, on a road of friction friction_coefficient times each wheel's friction_scale.
 
-Loads: static m g l_r/(2L) per front wheel and m g l_f/(2L) per rear wheel, minus/plus m h a_x/(2L) front/rear (longitudinal transfer) and minus/plus m h a_y (l_other/L)/t_axle on the left/right wheels (lateral transfer, rigid body without roll centres), with a_x = vx' - vy r and a_y = vy' + vx r. Because the loads change the forces that cause the accelerations, each evaluation solves for consistent accelerations (Newton's method with each tire's force-load slope, the Magic Formula's own derivative or a secant estimate for the other tire models, to 1e-9 m/s^2, and to 1e-12 m/s^2 at the end of each substep and for the outputs), starting from the previous substep's solution. A wheel that would get a negative load is lifted (load 0).
+Loads: static m g l_r/(2L) per front wheel and m g l_f/(2L) per rear wheel, minus/plus m h a_x/(2L) front/rear (longitudinal transfer) and minus/plus m h a_y (l_other/L)/t_axle on the left/right wheels (lateral transfer, rigid body without roll centres), with a_x = vx' - vy r and a_y = vy' + vx r. Because the loads change the forces that cause the accelerations, each evaluation solves for consistent accelerations (Newton's method with secant estimates of each tire's force-load slope, to 1e-9 m/s^2), starting from the previous substep's values. A wheel that would get a negative load is lifted (load 0).
 
 Drive and brakes: drive_torque goes to the axles in the ratio drive_torque_front_share (CommonRoad's T_se) and through an open differential, half to each wheel of an axle; brake_torque is split by brake_torque_front_share (T_sb), half per wheel; the per-wheel inputs are added. Each brake is Coulomb friction that locks its wheel at rest while it can hold it. Low speed: the slips are regularised below low_speed_threshold; when the vehicle's speed, yaw motion and every wheel's rolling speed fall below 1/100 of that threshold (the creep speed that the zero-slip force offsets of a Magic Formula set leave is smaller) and every brake holds its wheel against its drive torque, the vehicle is at rest exactly and stays there until a drive torque exceeds its brake. Each wheel locking or breaking away, the standstill and the brake being applied or released are state events, the sign changes of six event indicators. Eight more mark where a tire force has a kink in time, so that no integrator steps across one (they change nothing): each wheel's slips passing a node of a look-up table tire (none for the smooth tire models) and each wheel's forward speed passing low_speed_threshold (where the slips' max(|v_cx|, v_low) switches). All are located inside the integration step in Co-Simulation (to 1e-12 s) and by the importer's root finder in Model Exchange.
 
@@ -865,10 +792,10 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         }
     }
 
-    /// The start of the load-transfer iteration follows the motion from substep to substep.
+    /// The warm start of the load-transfer iteration follows the motion from substep to substep.
     fn completed_step(&mut self, t: f64, x: &[f64]) {
         if !self.standstill.holds(Self::at_zero(x), self.held_at_rest(t)) {
-            self.settle_motion(t, x);
+            self.load_transfer_start = self.motion(t, x).acceleration;
         }
     }
 
@@ -876,10 +803,11 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         let held_at_rest = self.held_at_rest(t);
         Standstill::reset_stopping(self.braking(t), &mut x[TRIP]);
         if !self.standstill.holds(Self::at_zero(x), held_at_rest) {
-            let motion = self.settle_motion(t, x);
+            let motion = self.motion(t, x);
             for i in 0..4 {
                 self.corners[i].brake.update(&mut x[WHEELS + i], motion.free_torques[i], motion.brakes[i]);
             }
+            self.load_transfer_start = motion.acceleration;
         }
         let low = self.tire.low_speed;
         let slow = self.standstill_speeds(x).iter().all(|&speed| Standstill::slow(speed, low));
@@ -899,7 +827,7 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         let motion = if at_rest {
             Motion { steer: self.steering.at(t), loads: self.loads([0.0; 2]), ..Motion::default() }
         } else {
-            self.settled_motion(t, x)
+            self.motion(t, x)
         };
         let (vx, vy) = (x[VX], x[VY]);
         for (i, corner) in self.corners.iter_mut().enumerate() {
