@@ -39,12 +39,12 @@ pub trait Model: Default + Clone + Send + 'static {
     /// Otherwise every derivative is declared to depend on every state and input, and every output
     /// on every state (and on the inputs its variable declares).
     const LINEAR: bool = false;
-    /// For a nonlinear model, the states and Real inputs each derivative reads, by name, in state
-    /// order: whatever it changes with in some regime or for some parameter set, including the
-    /// arguments of a switch it evaluates itself (the brake applied, the vehicle held at rest). They
-    /// become the derivatives' dependencies in <ModelStructure>. None: every state and input (for a
-    /// `LINEAR` model they are measured instead).
-    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = None;
+    /// For a nonlinear model, the states and Real inputs each derivative reads, in state order:
+    /// whatever it changes with in some regime or for some parameter set, including the arguments
+    /// of a switch it evaluates itself (the brake applied, the vehicle held at rest). They become the
+    /// derivatives' dependencies in <ModelStructure>. None: every state and input (for a `LINEAR`
+    /// model they are measured instead).
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [Reads]> = None;
     /// Number of event indicators `event_indicators` writes.
     const EVENT_INDICATORS: usize = 0;
     /// Default of the `solver_max_step` parameter [s].
@@ -120,6 +120,10 @@ pub trait Model: Default + Clone + Send + 'static {
     /// start of the fmi2DoStep that begins at `t` (or inside a step, at once), or in event mode.
     fn sample_inputs(&mut self, _t: f64) {}
 }
+
+/// What one derivative reads: the union of groups of state and Real input names, so that models
+/// share groups instead of copying lists (`Model::DERIVATIVE_DEPENDENCIES`).
+pub type Reads = &'static [&'static [&'static str]];
 
 /// A continuous state `x[i]` as a variable, with its derivative `der(name)`, for Model Exchange.
 #[derive(Debug, Clone, Copy, PartialEq)]

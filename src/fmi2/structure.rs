@@ -7,21 +7,17 @@
 //! anti-roll bar) is given a generic non-zero value first: a coefficient it scales is not zero then.
 
 use super::instance::{read, Snapshot};
-use crate::model::{Access, Causality, Model, Value, Variable};
+use crate::model::{Access, Causality, Model, Reads, Value, Variable};
 
 /// Sets the dependencies of the derivatives in `table`, whose state variables are `states` (value
-/// references, in state order), from the names in `declared` (one list per state). A name that is
-/// neither a state nor a Real input is a defect of the model's declaration.
-pub fn declare<M: Model>(
-    table: &mut [Variable<Snapshot<M>>],
-    states: &[usize],
-    declared: &[&[&'static str]],
-) {
+/// references, in state order), from the names in `declared` (one union of groups per state). A
+/// name that is neither a state nor a Real input is a defect of the model's declaration.
+pub fn declare<M: Model>(table: &mut [Variable<Snapshot<M>>], states: &[usize], declared: &[Reads]) {
     assert_eq!(declared.len(), states.len(), "one dependency list per state");
     for (i, names) in declared.iter().enumerate() {
         let mut on_states = Vec::new();
         let mut on_inputs = Vec::new();
-        for &name in names.iter() {
+        for &name in names.iter().flat_map(|group| group.iter()) {
             let vr = table.iter().position(|v| v.spec.name == name);
             match vr {
                 Some(vr) if states.contains(&vr) => on_states.push(vr),
@@ -36,6 +32,9 @@ pub fn declare<M: Model>(
         }
         let derivative = table.iter().position(|v| v.spec.derivative_of == Some(states[i])).expect("der(x)");
         on_states.sort_unstable();
+        on_states.dedup();
+        on_inputs.sort_unstable();
+        on_inputs.dedup();
         table[derivative].spec.state_dependencies = Some(on_states);
         table[derivative].spec.dependencies = on_inputs;
     }

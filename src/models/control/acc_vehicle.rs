@@ -9,7 +9,7 @@
 use super::acc_controller::{AccController, Measurement};
 use crate::clock;
 use crate::fmi_enum;
-use crate::model::{Causality, Experiment, Lens, Model, StateVariable, Value, Variable};
+use crate::model::{Causality, Experiment, Lens, Model, Reads, StateVariable, Value, Variable};
 use crate::models::join_states;
 use crate::models::powertrain::{Pedals, Powertrain, POWERTRAIN_STATES, POWERTRAIN_STATE_VARIABLES};
 use std::path::Path;
@@ -170,11 +170,11 @@ Timing: the controller samples every 1/controller_rate seconds and publishes eac
     /// The powertrain's, with the pedals held between controller samples (its commands change only
     /// at those time events, so set_speed and time_gap reach no derivative); the leader moves at
     /// leader_speed.
-    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
-        &["engine_speed", "vehicle_speed"],
-        &["engine_speed", "vehicle_speed", "road_grade"],
-        &["vehicle_speed"],
-        &["leader_speed"],
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [Reads]> = Some(&[
+        &[&["engine_speed", "vehicle_speed"]],
+        &[&["engine_speed", "vehicle_speed", "road_grade"]],
+        &[&["vehicle_speed"]],
+        &[&["leader_speed"]],
     ]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 60.0, step_size: 0.02 };
     const RESOURCES: &'static [(&'static str, &'static [u8])] = Powertrain::RESOURCES;

@@ -12,7 +12,7 @@ use super::path::Path;
 use super::single_track::{
     SingleTrack, SteadyState, VehicleDefaults, LATERAL_MOTION_DEPENDENCIES, LATERAL_MOTION_STATES,
 };
-use crate::model::{Experiment, Model, StateVariable, Variable};
+use crate::model::{Experiment, Model, Reads, StateVariable, Variable};
 use crate::models::join_states;
 
 #[derive(Debug, Clone, Default)]
@@ -47,12 +47,12 @@ Calculated parameters (steady-state handling, reference sheet 4.3; they follow v
         &join_states::<5>(&[&LATERAL_MOTION_STATES, &Path::STATES]);
     /// The lateral and yaw motion read the tire slips (v_y, r, V, steering) and the side force and
     /// wind; the path turns (V, v_y) by ψ.
-    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
-        LATERAL_MOTION_DEPENDENCIES,
-        LATERAL_MOTION_DEPENDENCIES,
-        Path::RATE_DEPENDENCIES[0],
-        Path::RATE_DEPENDENCIES[1],
-        Path::RATE_DEPENDENCIES[2],
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [Reads]> = Some(&[
+        &[LATERAL_MOTION_DEPENDENCIES],
+        &[LATERAL_MOTION_DEPENDENCIES],
+        &[Path::RATE_DEPENDENCIES[0]],
+        &[Path::RATE_DEPENDENCIES[1]],
+        &[Path::RATE_DEPENDENCIES[2]],
     ]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 5.0, step_size: 1e-3 };
 

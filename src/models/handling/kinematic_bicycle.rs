@@ -10,7 +10,7 @@
 
 use super::path::Path;
 use super::steering::Steering;
-use crate::model::{Experiment, Model, StateVariable, Variable};
+use crate::model::{Experiment, Model, Reads, StateVariable, Variable};
 
 #[derive(Debug, Clone, Default)]
 pub struct KinematicBicycle {
@@ -57,6 +57,9 @@ impl KinematicBicycle {
     }
 }
 
+/// What the course angle and the curvature read (`Model::DERIVATIVE_DEPENDENCIES`).
+const STEERING_AND_SPEED: &[&str] = &["vehicle_speed", "steer_angle", "handwheel_angle", "rear_steer_angle"];
+
 impl Model for KinematicBicycle {
     const IDENTIFIER: &'static str = "KinematicBicycle";
     const DESCRIPTION: &'static str =
@@ -71,10 +74,10 @@ Steering: the front road-wheel angle is steer_angle + handwheel_angle/steering_r
     const STATE_VARIABLES: &'static [StateVariable] = &Path::STATES;
     /// X' and Y' turn the speed along the course angle by the yaw angle; ψ' = V κ; the sideslip and the
     /// curvature follow from the steering.
-    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
-        &["yaw_angle", "vehicle_speed", "steer_angle", "handwheel_angle", "rear_steer_angle"],
-        &["yaw_angle", "vehicle_speed", "steer_angle", "handwheel_angle", "rear_steer_angle"],
-        &["vehicle_speed", "steer_angle", "handwheel_angle", "rear_steer_angle"],
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [Reads]> = Some(&[
+        &[&["yaw_angle"], STEERING_AND_SPEED],
+        &[&["yaw_angle"], STEERING_AND_SPEED],
+        &[STEERING_AND_SPEED],
     ]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 10.0, step_size: 1e-2 };
 

@@ -22,9 +22,10 @@
 
 use super::path::Path;
 use super::single_track::{
-    PlanarForces, SingleTrack, SteadyState, TireLoads, VehicleDefaults, LATERAL_MOTION_STATES,
+    PlanarForces, SingleTrack, SteadyState, TireLoads, VehicleDefaults, LATERAL_MOTION_DEPENDENCIES,
+    LATERAL_MOTION_STATES,
 };
-use crate::model::{Experiment, Lens, Model, StateVariable, Variable};
+use crate::model::{Experiment, Lens, Model, Reads, StateVariable, Variable};
 use crate::models::join_states;
 use crate::models::ranges::{Within, INERTIA, LENGTH, MASS, TORSIONAL_STIFFNESS};
 use crate::units::STANDARD_GRAVITY;
@@ -242,18 +243,9 @@ fn roll_rate_of_axle(rate: f64, track: f64) -> f64 {
     0.5 * rate * track * track
 }
 
-/// What the lateral, yaw and roll accelerations read: the single track's knowns and the roll motion.
-const YAW_ROLL_DEPENDENCIES: &[&str] = &[
-    "lateral_velocity",
-    "yaw_rate",
-    "roll_angle",
-    "roll_rate",
-    "longitudinal_speed",
-    "side_force",
-    "side_wind_speed",
-    "steer_angle",
-    "handwheel_angle",
-];
+/// The roll states, which the lateral, yaw and roll accelerations read besides the single track's
+/// knowns (`Model::DERIVATIVE_DEPENDENCIES`).
+const ROLL_MOTION: &[&str] = &["roll_angle", "roll_rate"];
 
 impl Model for YawRoll3Dof {
     const IDENTIFIER: &'static str = "YawRoll3Dof";
@@ -272,14 +264,14 @@ Steering, speed and disturbances as in Bicycle2Dof: the default experiment is th
         &join_states::<7>(&[&LATERAL_MOTION_STATES, &ROLL_STATES, &Path::STATES]);
     /// The lateral, yaw and roll motion read the single track's knowns and the roll (coupled through
     /// m_s h and, with a nonlinear tire, through the tire loads); the path as in Bicycle2Dof.
-    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
-        YAW_ROLL_DEPENDENCIES,
-        YAW_ROLL_DEPENDENCIES,
-        &["roll_rate"],
-        YAW_ROLL_DEPENDENCIES,
-        Path::RATE_DEPENDENCIES[0],
-        Path::RATE_DEPENDENCIES[1],
-        Path::RATE_DEPENDENCIES[2],
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [Reads]> = Some(&[
+        &[LATERAL_MOTION_DEPENDENCIES, ROLL_MOTION],
+        &[LATERAL_MOTION_DEPENDENCIES, ROLL_MOTION],
+        &[&["roll_rate"]],
+        &[LATERAL_MOTION_DEPENDENCIES, ROLL_MOTION],
+        &[Path::RATE_DEPENDENCIES[0]],
+        &[Path::RATE_DEPENDENCIES[1]],
+        &[Path::RATE_DEPENDENCIES[2]],
     ]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 5.0, step_size: 1e-3 };
 

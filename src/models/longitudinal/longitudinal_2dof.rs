@@ -17,7 +17,7 @@
 use super::brake::{braking_slip, AbsBrake, TestBrake};
 use super::road_load::{Aerodynamics, TireSetup};
 use super::wheel::{Standstill, Wheel, WheelBrake};
-use crate::model::{Experiment, Model, StateVariable, Variable};
+use crate::model::{Experiment, Model, Reads, StateVariable, Variable};
 use crate::models::join_states;
 use crate::models::trig::HeldSinCos;
 use crate::units::STANDARD_GRAVITY;
@@ -150,23 +150,12 @@ impl Longitudinal2Dof {
     }
 }
 
-/// What the vehicle's and the wheel's accelerations read (`Model::DERIVATIVE_DEPENDENCIES`).
+/// What the vehicle's and the wheel's accelerations read, and with the driver's brake pressure the
+/// rates of the stopping time and distance (`Model::DERIVATIVE_DEPENDENCIES`).
 const MOTION_READS: &[&str] = &[
     "vehicle_speed",
     "wheel_speed",
     "modulated_brake_pressure",
-    "drive_torque",
-    "brake_torque",
-    "road_grade",
-    "head_wind",
-    "friction_scale",
-];
-/// What the rates of the stopping time and distance read: the brake applied, the vehicle held.
-const TRIP_READS: &[&str] = &[
-    "vehicle_speed",
-    "wheel_speed",
-    "modulated_brake_pressure",
-    "brake_pressure",
     "drive_torque",
     "brake_torque",
     "road_grade",
@@ -200,14 +189,14 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
     /// the brake and drive torques, and the same for holding the vehicle at rest; the valve lag its
     /// own value, the pressure the lag; the distance the speed; the stopping time and distance whether
     /// the brake is applied (the driver's pressure, brake_torque) and the vehicle is not held.
-    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
-        MOTION_READS,
-        MOTION_READS,
-        &["lagged_valve_signal"],
-        &["lagged_valve_signal"],
-        &["vehicle_speed"],
-        TRIP_READS,
-        TRIP_READS,
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [Reads]> = Some(&[
+        &[MOTION_READS],
+        &[MOTION_READS],
+        &[&["lagged_valve_signal"]],
+        &[&["lagged_valve_signal"]],
+        &[&["vehicle_speed"]],
+        &[MOTION_READS, &["brake_pressure"]],
+        &[MOTION_READS, &["brake_pressure"]],
     ]);
     const MAX_STEP: f64 = 5e-4;
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 5.0, step_size: 1e-3 };

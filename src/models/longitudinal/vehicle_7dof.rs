@@ -19,7 +19,7 @@
 use super::brake::TestBrake;
 use super::road_load::{Aerodynamics, TireSetup, VehicleTire};
 use super::wheel::{Standstill, Wheel, WheelBrake};
-use crate::model::{Experiment, Lens, Model, StateVariable, Variable};
+use crate::model::{Experiment, Lens, Model, Reads, StateVariable, Variable};
 use crate::models::handling::{Path, Steering, LATERAL_MOTION_STATES};
 use crate::models::join_states;
 use crate::tire::{LoadedForces, PreparedSlip, TireForces, TireInput};
@@ -299,8 +299,9 @@ impl Vehicle7Dof {
         (drive, brake)
     }
 
-    /// The wheels at state `x`: kinematics, slips and the tire's load-independent preparation.
-    fn wheels(&self, steer: f64, x: &[f64]) -> [WheelKinematics; 4] {
+    /// Each wheel's tire input at state `x` (slips in wheel axes, no load yet) and the (sine, cosine)
+    /// of the steer angle that turns the wheel axes from the body's.
+    fn wheel_inputs(&self, steer: f64, x: &[f64]) -> [(TireInput, (f64, f64)); 4] {
         let (vx, vy, r) = (x[VX], x[VY], x[YAW_RATE]);
         let steered = steer.sin_cos();
         std::array::from_fn(|i| {
@@ -311,8 +312,17 @@ impl Vehicle7Dof {
             let slip = self.tire.longitudinal_slip(x[WHEELS + i] * self.wheel.radius, wheel_forward);
             let slip_angle = self.tire.slip_angle(wheel_forward, wheel_lateral);
             let input = self.tire.input(0.0, slip, slip_angle, wheel_forward, self.corners[i].friction_scale);
+            (input, (sin, cos))
+        })
+    }
+
+    /// The wheels at state `x`: kinematics, slips and the tire's load-independent preparation.
+    fn wheels(&self, steer: f64, x: &[f64]) -> [WheelKinematics; 4] {
+        let inputs = self.wheel_inputs(steer, x);
+        std::array::from_fn(|i| {
+            let (input, (sin, cos)) = inputs[i];
             let prepared = self.tire.tire.model.prepare(&input);
-            WheelKinematics { position: (xi, yi), sin, cos, input, prepared }
+            WheelKinematics { position: self.position(i), sin, cos, input, prepared }
         })
     }
 
@@ -491,9 +501,8 @@ impl Vehicle7Dof {
     }
 }
 
-/// What the body's and the wheels' accelerations read: every velocity state and every input
-/// (`Model::DERIVATIVE_DEPENDENCIES`).
-const MOTION_READS: &[&str] = &[
+/// The velocity states (`Model::DERIVATIVE_DEPENDENCIES`).
+const VELOCITIES: &[&str] = &[
     "longitudinal_speed",
     "lateral_velocity",
     "yaw_rate",
@@ -501,44 +510,34 @@ const MOTION_READS: &[&str] = &[
     "wheel_speed_fr",
     "wheel_speed_rl",
     "wheel_speed_rr",
+];
+/// The torque inputs: a brake applied, the brakes holding, the wheels' spin.
+const TORQUES: &[&str] = &[
+    "drive_torque",
+    "brake_torque",
+    "drive_torque_fl",
+    "brake_torque_fl",
+    "drive_torque_fr",
+    "brake_torque_fr",
+    "drive_torque_rl",
+    "brake_torque_rl",
+    "drive_torque_rr",
+    "brake_torque_rr",
+];
+/// What the slips and the tire forces read besides the velocities.
+const STEERING_AND_FRICTION: &[&str] = &[
     "steer_angle",
     "handwheel_angle",
-    "drive_torque",
-    "brake_torque",
-    "drive_torque_fl",
-    "brake_torque_fl",
     "friction_scale_fl",
-    "drive_torque_fr",
-    "brake_torque_fr",
     "friction_scale_fr",
-    "drive_torque_rl",
-    "brake_torque_rl",
     "friction_scale_rl",
-    "drive_torque_rr",
-    "brake_torque_rr",
     "friction_scale_rr",
 ];
+/// What the body's and the wheels' accelerations read: every velocity state and every input.
+const MOTION_READS: Reads = &[VELOCITIES, STEERING_AND_FRICTION, TORQUES];
 /// What the rates of the stopping time and distance read: the velocities (at rest exactly) and the
 /// torques (a brake applied, the brakes holding).
-const TRIP_READS: &[&str] = &[
-    "longitudinal_speed",
-    "lateral_velocity",
-    "yaw_rate",
-    "wheel_speed_fl",
-    "wheel_speed_fr",
-    "wheel_speed_rl",
-    "wheel_speed_rr",
-    "drive_torque",
-    "brake_torque",
-    "drive_torque_fl",
-    "brake_torque_fl",
-    "drive_torque_fr",
-    "brake_torque_fr",
-    "drive_torque_rl",
-    "brake_torque_rl",
-    "drive_torque_rr",
-    "brake_torque_rr",
-];
+const TRIP_READS: Reads = &[VELOCITIES, TORQUES];
 
 impl Model for Vehicle7Dof {
     const IDENTIFIER: &'static str = "Vehicle7Dof";
@@ -569,7 +568,7 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
     /// which also decide whether the brakes hold the vehicle at rest; the path turns (v_x, v_y) by
     /// ψ; the distance reads the speed; the stopping time and distance whether a brake is applied
     /// and the vehicle is not held.
-    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [Reads]> = Some(&[
         MOTION_READS,
         MOTION_READS,
         MOTION_READS,
@@ -577,10 +576,10 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         MOTION_READS,
         MOTION_READS,
         MOTION_READS,
-        Path::RATE_DEPENDENCIES[0],
-        Path::RATE_DEPENDENCIES[1],
-        Path::RATE_DEPENDENCIES[2],
-        &["longitudinal_speed", "lateral_velocity"],
+        &[Path::RATE_DEPENDENCIES[0]],
+        &[Path::RATE_DEPENDENCIES[1]],
+        &[Path::RATE_DEPENDENCIES[2]],
+        &[&["longitudinal_speed", "lateral_velocity"]],
         TRIP_READS,
         TRIP_READS,
     ]);
@@ -787,8 +786,9 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         z[4] =
             self.standstill.indicator(&self.standstill_speeds(x), self.tire.low_speed, self.hold_margin(t));
         z[5] = if self.braking(t) { 1.0 } else { -1.0 };
-        for (i, wheel) in self.wheels(self.steering.at(t), x).iter().enumerate() {
-            [z[6 + i], z[10 + i]] = self.tire.kink_indicators(&wheel.input);
+        // The slips alone: the tire's preparation is for forces.
+        for (i, (input, _)) in self.wheel_inputs(self.steering.at(t), x).iter().enumerate() {
+            [z[6 + i], z[10 + i]] = self.tire.kink_indicators(input);
         }
     }
 

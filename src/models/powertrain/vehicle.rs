@@ -11,7 +11,7 @@
 //! with s(v) = tanh(4 v / v_thr) the smooth sign that also shapes the rolling resistance.
 
 use super::driveline::{ShiftState, Tables, GEARS, TABLE_FILES};
-use crate::model::{Experiment, Lens, Model, StateVariable, Variable};
+use crate::model::{Experiment, Lens, Model, Reads, StateVariable, Variable};
 use crate::models::limits;
 use crate::models::ranges::{Limits, Within, INERTIA, LENGTH, MASS, MAX_SPEED};
 use crate::models::trig::HeldSinCos;
@@ -461,10 +461,10 @@ Built-in test: test_throttle (60 %) is added to the throttle input from test_thr
     const STATE_VARIABLES: &'static [StateVariable] = &POWERTRAIN_STATE_VARIABLES;
     /// The engine reads its torque map (throttle) and the converter (both speeds); the vehicle the
     /// converter, the brake and the road loads (grade); the distance the speed.
-    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[
-        &["engine_speed", "vehicle_speed", "throttle"],
-        &["engine_speed", "vehicle_speed", "brake", "road_grade"],
-        &["vehicle_speed"],
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [Reads]> = Some(&[
+        &[&["engine_speed", "vehicle_speed", "throttle"]],
+        &[&["engine_speed", "vehicle_speed", "brake", "road_grade"]],
+        &[&["vehicle_speed"]],
     ]);
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 30.0, step_size: 0.01 };
     const RESOURCES: &'static [(&'static str, &'static [u8])] = &TABLE_FILES;

@@ -9,7 +9,7 @@
 use super::iso8608::{RandomRoad, RoadClass, RoadSpec};
 use crate::clock;
 use crate::fmi_enum;
-use crate::model::{Experiment, Model, StateVariable, Variable};
+use crate::model::{Experiment, Model, Reads, StateVariable, Variable};
 use crate::models::ranges::{Within, LENGTH, MAX_SPEED};
 use crate::road::{half_sine_bump, sine_wave, step};
 
@@ -138,7 +138,7 @@ Profiles: flat; step of profile_height; half-sine bump of profile_height over pr
         "m/s",
         "Distance travelled by the front axle since the start time, the integral of vehicle_speed"
     )];
-    const DERIVATIVE_DEPENDENCIES: Option<&'static [&'static [&'static str]]> = Some(&[&["vehicle_speed"]]);
+    const DERIVATIVE_DEPENDENCIES: Option<&'static [Reads]> = Some(&[&[&["vehicle_speed"]]]);
     /// The distance integral is exact for a held speed: substeps do not change it.
     const MAX_STEP: f64 = 1.0;
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 10.0, step_size: 2e-3 };
