@@ -13,6 +13,7 @@ pub mod host;
 pub mod interface;
 pub mod model;
 pub mod models;
+pub mod nodes;
 pub mod package;
 pub mod road;
 pub mod solver;

@@ -2,6 +2,7 @@
 
 pub mod control;
 pub mod handling;
+pub mod held;
 pub mod limits;
 pub mod longitudinal;
 pub mod powertrain;
@@ -9,7 +10,6 @@ pub mod ranges;
 pub mod ride;
 pub mod road;
 pub mod tire;
-pub mod trig;
 
 use crate::fmi2::ModelInfo;
 use crate::interface::Interface;

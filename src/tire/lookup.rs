@@ -23,6 +23,7 @@
 //! road of μ, F(s) = (μ/μ_ref) F_table(s μ_ref/μ): the peak scales with μ, the slip stiffness stays.
 
 use super::{trail_moment, ContactForces, ForceDependencies, TireInput, TireModel, TireQuantity};
+use crate::nodes::{self, interval};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -54,11 +55,6 @@ pub struct LookupTable {
     pub lateral_force: SlipCurves,
     /// Mz [N m] against α [rad], if the file has it.
     pub aligning_moment: Option<SlipCurves>,
-}
-
-/// Index i of the interval [xs[i], xs[i+1]] that holds x (xs strictly increasing, len ≥ 2, x inside).
-fn interval(xs: &[f64], x: f64) -> usize {
-    xs.partition_point(|&v| v <= x).saturating_sub(1).min(xs.len() - 2)
 }
 
 /// The slip nodes where the slope changes at some load node. An end node is one unless the end
@@ -128,7 +124,7 @@ impl SlipCurves {
         if k.is_empty() {
             return 1.0;
         }
-        let interval = k.partition_point(|&node| node <= slip);
+        let interval = nodes::at_or_below(k, slip);
         let below = interval.checked_sub(1).map_or(f64::INFINITY, |i| slip - k[i]);
         let above = k.get(interval).map_or(f64::INFINITY, |node| node - slip);
         let distance = below.min(above);

@@ -11,6 +11,7 @@
 use super::path::Path;
 use super::steering::Steering;
 use crate::model::{Experiment, Model, Reads, StateVariable, Variable};
+use crate::models::held::Held;
 
 #[derive(Debug, Clone, Default)]
 pub struct KinematicBicycle {
@@ -29,14 +30,39 @@ pub struct KinematicBicycle {
     yaw_rate: f64,
     path_curvature: f64,
     turn_radius: f64,
+    /// The geometry of the last steer angles and axle distances: steering inputs are held over a
+    /// step, so its four RK4 stages share one tan, atan and sin_cos.
+    geometry: Held<4, Geometry>,
 }
 
-/// The motion for given steer angles and speed.
-struct Motion {
-    steer: f64,
+/// What the steer angles and axle distances give the motion.
+#[derive(Debug, Clone, Copy)]
+struct Geometry {
     sideslip_angle: f64,
+    /// (sin β, cos β).
+    sideslip_sin_cos: (f64, f64),
     /// κ = ψ'/V [1/m].
     curvature: f64,
+}
+
+impl Geometry {
+    /// For front and rear steer angles δ_f, δ_r [rad] and axle distances l_f, l_r [m].
+    fn of([front_steer, rear_steer, lf, lr]: [f64; 4]) -> Self {
+        let (front, rear) = (front_steer.tan(), rear_steer.tan());
+        let sideslip_angle = ((lf * rear + lr * front) / (lf + lr)).atan();
+        let sideslip_sin_cos = sideslip_angle.sin_cos();
+        Geometry {
+            sideslip_angle,
+            sideslip_sin_cos,
+            curvature: sideslip_sin_cos.1 * (front - rear) / (lf + lr),
+        }
+    }
+}
+
+/// The motion at one instant: the front steer angle and its geometry.
+struct Motion {
+    steer: f64,
+    geometry: Geometry,
 }
 
 impl KinematicBicycle {
@@ -49,11 +75,9 @@ impl KinematicBicycle {
     }
 
     fn motion(&self, t: f64) -> Motion {
-        let (lf, lr) = (self.cg_to_front_axle, self.cg_to_rear_axle);
         let steer = self.steering.at(t);
-        let (front, rear) = (steer.tan(), self.rear_steer_angle.tan());
-        let sideslip_angle = ((lf * rear + lr * front) / (lf + lr)).atan();
-        Motion { steer, sideslip_angle, curvature: sideslip_angle.cos() * (front - rear) / (lf + lr) }
+        let args = [steer, self.rear_steer_angle, self.cg_to_front_axle, self.cg_to_rear_axle];
+        Motion { steer, geometry: self.geometry.of(args, Geometry::of) }
     }
 }
 
@@ -134,24 +158,20 @@ Steering: the front road-wheel angle is steer_angle + handwheel_angle/steering_r
     }
 
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
-        let motion = self.motion(t);
+        let Geometry { sideslip_sin_cos: (sin, cos), curvature, .. } = self.motion(t).geometry;
         let speed = self.vehicle_speed;
-        let (sin, cos) = motion.sideslip_angle.sin_cos();
-        dx.copy_from_slice(&Path::rates(x[2], speed * cos, speed * sin, speed * motion.curvature));
+        dx.copy_from_slice(&Path::rates(x[2], speed * cos, speed * sin, speed * curvature));
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {
-        let motion = self.motion(t);
+        let Motion { steer, geometry: Geometry { sideslip_angle, curvature, .. } } = self.motion(t);
         let limit = self.turn_radius_limit;
-        self.steering.road_wheel_angle = motion.steer;
-        self.sideslip_angle = motion.sideslip_angle;
-        self.path_curvature = motion.curvature;
-        self.yaw_rate = self.vehicle_speed * motion.curvature;
-        self.turn_radius = if motion.curvature.abs() * limit > 1.0 {
-            1.0 / motion.curvature
-        } else {
-            limit.copysign(motion.curvature)
-        };
+        self.steering.road_wheel_angle = steer;
+        self.sideslip_angle = sideslip_angle;
+        self.path_curvature = curvature;
+        self.yaw_rate = self.vehicle_speed * curvature;
+        self.turn_radius =
+            if curvature.abs() * limit > 1.0 { 1.0 / curvature } else { limit.copysign(curvature) };
         self.path.record(x);
     }
 }

@@ -18,8 +18,8 @@ use super::brake::{braking_slip, AbsBrake, TestBrake};
 use super::road_load::{Aerodynamics, TireSetup};
 use super::wheel::{Standstill, Wheel, WheelBrake};
 use crate::model::{Experiment, Model, Reads, StateVariable, Variable};
+use crate::models::held::HeldSinCos;
 use crate::models::join_states;
-use crate::models::trig::HeldSinCos;
 use crate::units::STANDARD_GRAVITY;
 use crate::units::{FOOT, POUND_FORCE_FOOT, PSI, SLUG};
 
@@ -113,7 +113,7 @@ struct Balance {
 impl Longitudinal2Dof {
     fn balance(&self, t: f64, x: &[f64]) -> Balance {
         let (v, omega, r) = (x[SPEED], x[WHEEL_SPEED], self.wheel.radius);
-        let (sin, cos) = self.road_grade_trig.of(self.road_grade);
+        let (sin, cos) = self.road_grade_trig.sin_cos(self.road_grade);
         let load = self.load_share * self.mass * STANDARD_GRAVITY * cos;
         let grade = self.mass * STANDARD_GRAVITY * sin;
         let slip = self.tire.longitudinal_slip(omega * r, v);

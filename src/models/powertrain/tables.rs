@@ -15,6 +15,7 @@
 //! first or last interval outside (Simulink's default for lookup tables and the policy of the zlscheck
 //! port of the automatic-transmission benchmark, github.com/ismailbennani/zlscheck, `common/interp.ml`).
 
+use crate::nodes;
 use crate::units::{MILE_PER_HOUR, POUND_FORCE_FOOT, RPM};
 
 /// The factor that converts a value in `unit` to SI, if the unit is known.
@@ -52,7 +53,7 @@ pub struct Table2d {
 /// The interval i (so that axis[i] <= v < axis[i + 1], clamped to the first and last interval) and the
 /// weight of its right end; the weight is < 0 or > 1 outside the axis (linear extrapolation).
 fn locate(axis: &[f64], v: f64) -> (usize, f64) {
-    let i = axis.partition_point(|&a| a <= v).saturating_sub(1).min(axis.len() - 2);
+    let i = nodes::interval(axis, v);
     (i, (v - axis[i]) / (axis[i + 1] - axis[i]))
 }
 

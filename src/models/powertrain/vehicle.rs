@@ -12,9 +12,9 @@
 
 use super::driveline::{ShiftState, Tables, GEARS, TABLE_FILES};
 use crate::model::{Experiment, Lens, Model, Reads, StateVariable, Variable};
+use crate::models::held::HeldSinCos;
 use crate::models::limits;
 use crate::models::ranges::{Limits, Within, INERTIA, LENGTH, MASS, MAX_SPEED};
-use crate::models::trig::HeldSinCos;
 use crate::tire::RollingResistance;
 use crate::units::STANDARD_GRAVITY;
 use crate::units::{FOOT, MILE_PER_HOUR, POUND_FORCE, POUND_FORCE_FOOT, RPM};
@@ -161,7 +161,7 @@ impl Powertrain {
         let brake_torque =
             pedals.brake * self.max_brake_torque * (4.0 * speed / self.low_speed_threshold).tanh();
         let m = self.vehicle_mass;
-        let (sin, cos) = self.road_grade_trig.of(self.road_grade);
+        let (sin, cos) = self.road_grade_trig.sin_cos(self.road_grade);
         let rolling = self.rolling_resistance.force(m * STANDARD_GRAVITY * cos, speed);
         let aero = -0.5 * self.air_density * self.drag_coefficient * self.frontal_area * speed * speed.abs();
         let grade = -m * STANDARD_GRAVITY * sin;

@@ -1,0 +1,46 @@
+//! The breakpoint axes of look-up tables (tire tables, engine map, torque converter): which interval
+//! between nodes holds a value. One place for it, because it is the inner loop of every table model.
+
+/// Axes up to this many nodes are counted without branches; longer ones are searched.
+const COUNTED_NODES: usize = 64;
+
+/// How many of `nodes` (strictly increasing) are at or below `v`: the index `partition_point`
+/// finds. Short axes count every node with a compare and an add, which vectorises and has no
+/// mispredicted branch (a binary search over 10–40 nodes costs several); NaN counts none.
+pub fn at_or_below(nodes: &[f64], v: f64) -> usize {
+    if nodes.len() <= COUNTED_NODES {
+        nodes.iter().map(|&node| usize::from(node <= v)).sum()
+    } else {
+        nodes.partition_point(|&node| node <= v)
+    }
+}
+
+/// Index i of the interval [nodes[i], nodes[i+1]] that holds `v`: the last node at or below it,
+/// clamped to the first and last interval (`nodes` strictly increasing, two or more).
+pub fn interval(nodes: &[f64], v: f64) -> usize {
+    at_or_below(nodes, v).saturating_sub(1).min(nodes.len() - 2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The count is the binary search's answer, at every node, one ulp either side, between nodes,
+    /// beyond both ends and for NaN, on short (counted) and long (searched) uneven axes.
+    #[test]
+    fn counting_finds_the_searched_index() {
+        for len in [2, 3, 11, 41, COUNTED_NODES, COUNTED_NODES + 1, 200] {
+            let nodes: Vec<f64> = (0..len).map(|k| -1.0 + 0.03 * k as f64 + 1e-3 * (k * k) as f64).collect();
+            let mut probes: Vec<f64> = nodes.iter().flat_map(|&s| [s.next_down(), s, s.next_up()]).collect();
+            probes.extend((0..500).map(|k| -2.0 + 0.1 * k as f64 + 3.7e-4));
+            probes.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
+            for v in probes {
+                assert_eq!(
+                    at_or_below(&nodes, v),
+                    nodes.partition_point(|&node| node <= v),
+                    "{len} nodes, {v:e}"
+                );
+            }
+        }
+    }
+}
