@@ -283,21 +283,48 @@ pub fn real_text(value: f64) -> String {
     format!("{value:?}")
 }
 
-/// The GUID and the XML of an interface.
-pub fn generate(interface: &Interface) -> (String, String) {
-    let guid = guid_of(&xml(interface, ""));
-    let text = xml(interface, &guid);
-    (guid, text)
+/// A GUID in its text form `{8-4-4-4-12}`: 38 ASCII bytes held inline, so that an FMU can keep its
+/// own for as long as its library is loaded without a heap allocation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Guid([u8; 38]);
+
+impl Guid {
+    pub fn as_str(&self) -> &str {
+        // Only ASCII hex digits, braces and dashes are ever stored.
+        std::str::from_utf8(&self.0).unwrap_or_default()
+    }
+}
+
+impl std::fmt::Display for Guid {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// The GUID of an interface: the hash of its XML without the GUID.
+pub fn guid(interface: &Interface) -> Guid {
+    guid_of(&xml(interface, ""))
+}
+
+/// The modelDescription.xml of an interface with its GUID.
+pub fn model_description(interface: &Interface, guid: Guid) -> String {
+    xml(interface, guid.as_str())
 }
 
 /// 128-bit FNV-1a of the text, formatted like a UUID.
-fn guid_of(text: &str) -> String {
+fn guid_of(text: &str) -> Guid {
     const PRIME: u128 = 0x0000000001000000000000000000013B;
+    const HEX: &[u8; 16] = b"0123456789abcdef";
     let hash = text
         .bytes()
         .fold(0x6c62272e07bb014262b821756295c58d_u128, |h, b| (h ^ u128::from(b)).wrapping_mul(PRIME));
-    let hex = format!("{hash:032x}");
-    format!("{{{}-{}-{}-{}-{}}}", &hex[..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..])
+    let mut text = [b'-'; 38];
+    (text[0], text[37]) = (b'{', b'}');
+    let digits = (1..37).filter(|&i| ![9, 14, 19, 24].contains(&i));
+    for (k, i) in digits.enumerate() {
+        text[i] = HEX[((hash >> (124 - 4 * k)) & 0xf) as usize];
+    }
+    Guid(text)
 }
 
 fn causality_name(causality: Causality) -> &'static str {
@@ -533,7 +560,19 @@ mod tests {
     fn guid_is_deterministic_and_sensitive() {
         assert_eq!(guid_of("abc"), guid_of("abc"));
         assert_ne!(guid_of("abc"), guid_of("abd"));
-        assert_eq!(guid_of("abc").len(), 38);
+        assert_eq!(guid_of("abc").as_str().len(), 38);
+    }
+
+    /// The inline text is the 32 hex digits of the hash, most significant first, grouped 8-4-4-4-12.
+    #[test]
+    fn guid_text_is_the_grouped_hex_of_the_hash() {
+        let hash = "abc".bytes().fold(0x6c62272e07bb014262b821756295c58d_u128, |h, b| {
+            (h ^ u128::from(b)).wrapping_mul(0x0000000001000000000000000000013B)
+        });
+        let hex = format!("{hash:032x}");
+        let grouped =
+            format!("{{{}-{}-{}-{}-{}}}", &hex[..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..]);
+        assert_eq!(guid_of("abc").as_str(), grouped);
     }
 
     #[test]

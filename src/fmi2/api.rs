@@ -220,7 +220,7 @@ pub unsafe fn instantiate<M: Model>(
             }
         };
         match text(guid) {
-            Some(g) if g == info.guid => {}
+            Some(g) if g == info.guid.as_str() => {}
             other => {
                 return refuse(format!(
                     "GUID {:?} does not match this FMU's {}",

@@ -64,13 +64,14 @@ impl<M: Model> Instance<M> {
         crossed(&self.indicators, &self.indicators_now)
     }
 
-    /// Runs the discrete logic at `t` if inputs set since the last step changed an indicator's sign.
+    /// Runs the discrete logic at `t` if inputs set since the last step changed an indicator's sign;
+    /// otherwise the indicators just evaluated become the reference.
     pub(super) fn input_event(&mut self, t: f64) {
         if self.indicators_crossed(t.next_up()) {
             self.discrete_logic(t, false);
             self.event_with(|| format!("state event at t = {t} s from changed inputs"));
         } else {
-            self.remember_indicators(t.next_up());
+            std::mem::swap(&mut self.indicators, &mut self.indicators_now);
         }
     }
 

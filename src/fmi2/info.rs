@@ -1,10 +1,10 @@
 //! The runtime's view of one model: its interface, how to reach each variable, its GUID and XML.
 
 use super::Snapshot;
-use crate::description;
+use crate::description::{self, Guid};
 use crate::interface::Interface;
 use crate::model::{Access, Model, StateVariable, Variable};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Everything the FMI layer needs about model `M`, built once per process.
 pub struct ModelInfo<M> {
@@ -12,12 +12,18 @@ pub struct ModelInfo<M> {
     pub access: Vec<crate::model::Access<Snapshot<M>>>,
     /// Where fmi2GetReal finds each variable (index = value reference).
     pub real_slots: Vec<RealSlot>,
-    pub guid: String,
-    pub model_description: String,
+    pub guid: Guid,
 }
 
 impl<M: Model> ModelInfo<M> {
+    /// The table, with the GUID of its interface.
     pub fn new() -> Self {
+        Self::with_guid(description::guid)
+    }
+
+    /// The table, with the GUID `guid` gives for its interface (a GUID computed before for the same
+    /// model, or `description::guid`).
+    pub fn with_guid(guid: impl FnOnce(&Interface) -> Guid) -> Self {
         let mut variables: Vec<Variable<Snapshot<M>>> =
             M::variables().into_iter().map(|v| v.lift(Snapshot::model_mut)).collect();
         variables.extend(Snapshot::<M>::framework_variables());
@@ -40,8 +46,8 @@ impl<M: Model> ModelInfo<M> {
             event_indicators: M::EVENT_INDICATORS,
             variables: specs,
         };
-        let (guid, model_description) = description::generate(&interface);
-        let mut info = ModelInfo { interface, access, real_slots: Vec::new(), guid, model_description };
+        let guid = guid(&interface);
+        let mut info = ModelInfo { interface, access, real_slots: Vec::new(), guid };
         info.real_slots = real_slots(&info);
         info
     }
@@ -144,21 +150,27 @@ fn state_variables<M: Model>(
 }
 
 /// A model's [`ModelInfo`] shared by its live instances: built by the first, freed with the last, so
-/// that unloading the library after the last fmi2FreeInstance leaves nothing allocated.
-pub struct SharedInfo<M>(Mutex<Option<Arc<ModelInfo<M>>>>);
+/// that unloading the library after the last fmi2FreeInstance leaves nothing allocated. The GUID,
+/// which takes generating the model description, is computed once per process and kept inline: a
+/// master that instantiates one instance after another (a parameter study) pays for it once.
+pub struct SharedInfo<M> {
+    info: Mutex<Option<Arc<ModelInfo<M>>>>,
+    guid: OnceLock<Guid>,
+}
 
 impl<M: Model> SharedInfo<M> {
     pub const fn new() -> Self {
-        SharedInfo(Mutex::new(None))
+        SharedInfo { info: Mutex::new(None), guid: OnceLock::new() }
     }
 
     fn lock(&self) -> std::sync::MutexGuard<'_, Option<Arc<ModelInfo<M>>>> {
-        self.0.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+        self.info.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
     }
 
     /// The live table, or a new one if no instance holds it.
     pub fn get(&self) -> Arc<ModelInfo<M>> {
-        Arc::clone(self.lock().get_or_insert_with(|| Arc::new(ModelInfo::new())))
+        let guid = |interface: &Interface| *self.guid.get_or_init(|| description::guid(interface));
+        Arc::clone(self.lock().get_or_insert_with(|| Arc::new(ModelInfo::with_guid(guid))))
     }
 
     /// Frees the table once no instance holds it any more (called after an instance is freed).
@@ -170,13 +182,13 @@ impl<M: Model> SharedInfo<M> {
     }
 }
 
-impl<M: Model> Default for SharedInfo<M> {
+impl<M: Model> Default for ModelInfo<M> {
     fn default() -> Self {
         Self::new()
     }
 }
 
-impl<M: Model> Default for ModelInfo<M> {
+impl<M: Model> Default for SharedInfo<M> {
     fn default() -> Self {
         Self::new()
     }

@@ -69,7 +69,7 @@ pub fn serialize<M: Model>(info: &ModelInfo<M>, s: &mut Snapshot<M>) -> Vec<u8> 
     w.bytes(MAGIC);
     w.bytes(&FORMAT_VERSION.to_le_bytes());
     w.text(M::IDENTIFIER);
-    w.text(&info.guid);
+    w.text(info.guid.as_str());
     w.bytes(&[Phase::ALL.iter().position(|p| *p == s.phase).unwrap_or(0) as u8, u8::from(s.terminated)]);
     w.f64(s.time);
     w.f64(s.last_successful_time);
@@ -111,7 +111,7 @@ pub fn deserialize<M: Model>(
         return Err(format!("FMU state belongs to model {identifier}, not {}", M::IDENTIFIER));
     }
     let guid = r.text()?;
-    if guid != info.guid {
+    if guid != info.guid.as_str() {
         return Err(format!("FMU state was written by another version of {identifier} (GUID {guid})"));
     }
     let stored_sum = u64::from_le_bytes(bytes[body_len..].try_into().expect("8 bytes"));

@@ -26,7 +26,8 @@ pub struct Entry {
 fn entry<M: Model>(crate_name: &'static str) -> Entry {
     fn build<M: Model>() -> (Interface, String) {
         let info = ModelInfo::<M>::new();
-        (info.interface, info.model_description)
+        let text = crate::description::model_description(&info.interface, info.guid);
+        (info.interface, text)
     }
     Entry { crate_name, build: build::<M> }
 }

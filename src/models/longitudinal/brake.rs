@@ -102,9 +102,14 @@ impl AbsBrake {
         Clock { origin: 0.0, period: self.sample_time }
     }
 
-    /// The next sample instant after `t` [s] (None with ABS off: the valve never moves).
-    pub fn next_sample(&self, t: f64) -> Option<f64> {
-        self.enabled.then(|| self.clock().next_after(t))
+    /// The next sample instant after `t` [s]. None with ABS off, and while the vehicle is held at
+    /// rest (`at_rest`, speed exactly 0) below the speed from which the ABS regulates: a decision
+    /// there cannot move the valve (`update` does not regulate), and leaving rest is a state event
+    /// after which the samples resume on the same clock. A standstill then costs no time events in
+    /// Model Exchange and no discrete instants in Co-Simulation.
+    pub fn next_sample(&self, t: f64, at_rest: bool) -> Option<f64> {
+        let idle = at_rest && self.minimum_speed > 0.0;
+        (self.enabled && !idle).then(|| self.clock().next_after(t))
     }
 
     fn is_sample(&self, t: f64) -> bool {
@@ -290,9 +295,13 @@ mod tests {
     #[test]
     fn valve_is_sampled() {
         let mut brake = abs();
-        assert_eq!(brake.next_sample(0.0), Some(1e-3));
-        assert!((brake.next_sample(0.0015).unwrap() - 2e-3).abs() < 1e-15);
-        assert!((brake.next_sample(3e-3 - 1e-16).unwrap() - 4e-3).abs() < 1e-15);
+        assert_eq!(brake.next_sample(0.0, false), Some(1e-3));
+        assert!((brake.next_sample(0.0015, false).unwrap() - 2e-3).abs() < 1e-15);
+        assert!((brake.next_sample(3e-3 - 1e-16, false).unwrap() - 4e-3).abs() < 1e-15);
+        assert_eq!(brake.next_sample(0.0015, true), None, "no samples at rest below the minimum speed");
+        brake.minimum_speed = 0.0;
+        assert!(brake.next_sample(0.0015, true).is_some(), "regulating from rest on: sampled at rest too");
+        brake.minimum_speed = abs().minimum_speed;
         let mut p = 1.0;
         brake.update(0.0005, 0.5, 10.0, 1e6, 1.0, &mut p);
         assert!(!brake.releasing);

@@ -350,7 +350,8 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
     }
 
     fn next_breakpoint(&self, t: f64) -> Option<f64> {
-        [self.test_brake.next_breakpoint(t), self.abs.next_sample(t)].into_iter().flatten().reduce(f64::min)
+        let samples = self.abs.next_sample(t, self.standstill.stopped);
+        [self.test_brake.next_breakpoint(t), samples].into_iter().flatten().reduce(f64::min)
     }
 
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
