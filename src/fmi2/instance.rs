@@ -192,7 +192,6 @@ fn lookup<M>(info: &ModelInfo<M>, vr: u32) -> Outcome<(usize, &VariableSpec)> {
     })
 }
 
-/// A Real value about to be returned at time `t`: a non-finite one is refused, naming the variable.
 /// The f64 at `offset` inside `data`.
 fn inline_real<M>(data: &Snapshot<M>, offset: usize) -> f64 {
     debug_assert!(offset + std::mem::size_of::<f64>() <= std::mem::size_of::<Snapshot<M>>());
@@ -202,6 +201,7 @@ fn inline_real<M>(data: &Snapshot<M>, offset: usize) -> f64 {
     unsafe { std::ptr::from_ref(data).cast::<u8>().add(offset).cast::<f64>().read() }
 }
 
+/// A Real value about to be returned at time `t`: a non-finite one is refused, naming the variable.
 fn finite(spec: &VariableSpec, value: f64, t: f64) -> Outcome<f64> {
     if value.is_finite() {
         Ok(value)
@@ -508,21 +508,19 @@ impl<M: Model> Instance<M> {
             self.refresh_derivatives()?;
         }
         // The table is read while the snapshot is: two fields, borrowed apart (no Arc clone per call).
+        // The variable's spec is looked up only to explain a refusal.
         let (info, data) = (&*self.info, &mut self.data);
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let (index, spec) = lookup(info, vr)?;
-            let read = match info.real_slots[index] {
-                RealSlot::Inline(offset) => Some(inline_real(data, offset)),
-                RealSlot::Derivative | RealSlot::Accessor => match &info.access[index] {
-                    Access::Real(field) => Some(*field(data)),
-                    _ => None,
+            let index = vr as usize;
+            let read = match info.real_slots.get(index) {
+                Some(RealSlot::Inline(offset)) => inline_real(data, *offset),
+                Some(RealSlot::Derivative | RealSlot::Accessor) => match &info.access[index] {
+                    Access::Real(field) => *field(data),
+                    _ => return Self::check_type(lookup(info, vr)?.1, vr, "Real"),
                 },
-                RealSlot::NotReal => None,
+                Some(RealSlot::NotReal) | None => return Self::check_type(lookup(info, vr)?.1, vr, "Real"),
             };
-            let Some(read) = read else {
-                return Self::check_type(spec, vr, "Real");
-            };
-            *value = finite(spec, read, data.time)?;
+            *value = if read.is_finite() { read } else { finite(lookup(info, vr)?.1, read, data.time)? };
         }
         Ok(())
     }
