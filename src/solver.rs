@@ -39,8 +39,15 @@ impl Rk4 {
     }
 
     /// Advances `x` from `t` to `t + dt` for dx/dt = f(t, x).
+    ///
+    /// Inlined, so that a caller whose state length is a constant (`x[..Model::STATES]`) gets the
+    /// stage loops at that length: unrolled, without bounds checks.
+    #[inline(always)]
     pub fn step(&mut self, f: impl Fn(f64, &[f64], &mut [f64]), t: f64, dt: f64, x: &mut [f64]) {
+        let n = x.len();
         let Rk4 { k1, k2, k3, k4, stage } = self;
+        let (k1, k2, k3, k4, stage) =
+            (&mut k1[..n], &mut k2[..n], &mut k3[..n], &mut k4[..n], &mut stage[..n]);
         f(t.next_up(), x, k1);
         combine(stage, x, 0.5 * dt, k1);
         f(t + 0.5 * dt, stage, k2);
@@ -48,13 +55,14 @@ impl Rk4 {
         f(t + 0.5 * dt, stage, k3);
         combine(stage, x, dt, k3);
         f((t + dt).next_down(), stage, k4);
-        for i in 0..x.len() {
+        for i in 0..n {
             x[i] += dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
         }
     }
 }
 
 /// out = x + scale * k
+#[inline(always)]
 fn combine(out: &mut [f64], x: &[f64], scale: f64, k: &[f64]) {
     for ((o, xi), ki) in out.iter_mut().zip(x).zip(k) {
         *o = xi + scale * ki;

@@ -112,8 +112,9 @@ impl<M: Model> Instance<M> {
         let derivatives = |t: f64, x: &[f64], dx: &mut [f64]| model.derivatives(t, x, dx);
         match self.data.solver {
             Method::Rk4 => {
-                self.data.x.copy_from_slice(&self.x_before_substep);
-                self.rk4.step(derivatives, start, t - start, &mut self.data.x);
+                let x = &mut self.data.x[..M::STATES];
+                x.copy_from_slice(&self.x_before_substep[..M::STATES]);
+                self.rk4.step(derivatives, start, t - start, x);
             }
             Method::Dopri5 => {
                 let tolerance = self.data.solver_tolerance;

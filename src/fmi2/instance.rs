@@ -788,9 +788,10 @@ impl<M: Model> Instance<M> {
     fn integrate_substep(&mut self, start: f64, end: f64, locate: bool) -> Outcome<Option<f64>> {
         match self.data.solver {
             Method::Rk4 => {
-                self.x_before_substep.copy_from_slice(&self.data.x);
+                self.x_before_substep[..M::STATES].copy_from_slice(&self.data.x[..M::STATES]);
                 let model = &self.data.model;
-                self.rk4.step(|t, x, dx| model.derivatives(t, x, dx), start, end - start, &mut self.data.x);
+                let x = &mut self.data.x[..M::STATES];
+                self.rk4.step(|t, x, dx| model.derivatives(t, x, dx), start, end - start, x);
                 self.check_finite(start, end)?;
                 Ok(self.locate_crossing(start, end, locate))
             }
@@ -841,7 +842,7 @@ impl<M: Model> Instance<M> {
     /// After a substep from `t` to `t_next`: a non-finite state is an error (the state before the
     /// substep is kept).
     fn check_finite(&mut self, t: f64, t_next: f64) -> Outcome {
-        if let Some(i) = self.data.x.iter().position(|v| !v.is_finite()) {
+        if let Some(i) = self.data.x[..M::STATES].iter().position(|v| !v.is_finite()) {
             self.data.x.copy_from_slice(&self.x_before_substep);
             return self.fail_at(t, format!("state {i} became non-finite before t = {t_next} s"));
         }
