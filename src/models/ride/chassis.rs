@@ -373,11 +373,19 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
         found.is_some()
     }
 
-    /// Road height and rate under every station at time `t`: inputs plus the test road.
+    /// Road height and rate under every station at time `t`: inputs plus the test road. Stations on
+    /// one axle are the same distance behind the front axle and share one test-road evaluation (a
+    /// sine road's sin and cos).
     fn road(&self, t: f64) -> (SVector<f64, W>, SVector<f64, W>) {
         let (mut height, mut rate) = (SVector::zeros(), SVector::zeros());
+        let mut previous: Option<(f64, (f64, f64))> = None;
         for i in 0..W {
-            let (h, r) = self.test_road.at(t, self.behind[i]);
+            let behind = self.behind[i];
+            let (h, r) = match previous {
+                Some((at, road)) if at == behind => road,
+                _ => self.test_road.at(t, behind),
+            };
+            previous = Some((behind, (h, r)));
             let gain = self.tracks.gain(self.y[i]);
             (height[i], rate[i]) = self.roads[i].plus((gain * h, gain * r));
         }
