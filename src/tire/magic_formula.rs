@@ -258,13 +258,34 @@ pub struct MagicFormulaLoaded {
     /// Combined-slip Fx, Fy [N].
     pub longitudinal: f64,
     pub lateral: f64,
+    /// dFx/dFz, dFy/dFz [1] at these slips, for a vehicle model's Newton iteration on its loads. Exact
+    /// where the combined-slip weights do not depend on the load (rEx2 = rEy2 = rHy2 = 0, as in every
+    /// shipped set); otherwise their load dependence is left out.
+    pub longitudinal_load_slope: f64,
+    pub lateral_load_slope: f64,
+}
+
+/// A quantity and its derivative with respect to the vertical load Fz [its unit per N].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Sloped {
+    value: f64,
+    slope: f64,
+}
+
+impl std::ops::Add for Sloped {
+    type Output = Sloped;
+
+    fn add(self, other: Sloped) -> Sloped {
+        Sloped { value: self.value + other.value, slope: self.slope + other.slope }
+    }
 }
 
 /// The pure-slip lateral force and the quantities Fy, Mz need from it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct PureLateral {
-    force: f64,
-    friction: f64,
+    force: Sloped,
+    /// μy [1] and its load slope [1/N].
+    friction: Sloped,
     stiffness_factor: f64,
     shape_factor: f64,
     cornering_stiffness: f64,
@@ -280,9 +301,22 @@ fn magic_angle(b: f64, c: f64, e: f64, x: f64) -> f64 {
     c * curved.atan()
 }
 
-/// The Magic Formula y = D sin(C atan(B x − E (B x − atan(B x)))).
-fn magic(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
-    d * magic_angle(b, c, e, x).sin()
+/// The Magic Formula y = D sin(C atan(B x − E (B x − atan(B x)))) and its load slope, from the slopes
+/// of B, D, E and x (C does not depend on the load). The value is that of `D sin(magic_angle(..))`.
+fn magic(b: Sloped, c: f64, d: Sloped, e: Sloped, x: Sloped) -> Sloped {
+    let bx = b.value * x.value;
+    let bx_slope = b.slope * x.value + b.value * x.slope;
+    let (curved, curved_slope) = if e.value == 0.0 && e.slope == 0.0 {
+        (bx, bx_slope)
+    } else {
+        let inner = bx.atan();
+        let curved_slope = bx_slope * (1.0 - e.value + e.value / (1.0 + bx * bx)) - e.slope * (bx - inner);
+        (if e.value == 0.0 { bx } else { bx - e.value * (bx - inner) }, curved_slope)
+    };
+    let angle = c * curved.atan();
+    let angle_slope = c * curved_slope / (1.0 + curved * curved);
+    let (sin, cos) = angle.sin_cos();
+    Sloped { value: d.value * sin, slope: d.slope * sin + d.value * cos * angle_slope }
 }
 
 /// The combined-slip weighting cos(C atan(B x − E (B x − atan(B x)))).
@@ -295,12 +329,14 @@ fn cos_atan(x: f64) -> f64 {
     1.0 / (1.0 + x * x).sqrt()
 }
 
-/// B = K/(C D), or 0 where C D = 0 (then D = 0 and the force is 0 whatever B).
-fn stiffness_factor(stiffness: f64, shape: f64, peak: f64) -> f64 {
-    if shape * peak != 0.0 {
-        stiffness / (shape * peak)
+/// B = K/(C D) and its load slope, or 0 where C D = 0 (then D = 0 and the force is 0 whatever B).
+fn stiffness_factor(stiffness: Sloped, shape: f64, peak: Sloped) -> Sloped {
+    let denominator = shape * peak.value;
+    if denominator != 0.0 {
+        let value = stiffness.value / denominator;
+        Sloped { value, slope: (stiffness.slope - value * shape * peak.slope) / denominator }
     } else {
-        0.0
+        Sloped { value: 0.0, slope: 0.0 }
     }
 }
 
@@ -335,22 +371,34 @@ impl MagicFormula {
 
     /// Cornering stiffness Kyα [N/rad] (negative for ISO-sign sets) at load `fz` [N] and camber `camber` [rad].
     pub fn cornering_stiffness(&self, fz: f64, camber: f64) -> f64 {
-        self.cornering_stiffness_at(fz, camber.sin())
+        self.cornering_stiffness_at(fz, camber.sin()).value
     }
 
-    /// Kyα [N/rad] at load `fz` [N] and γ* = sin γ = `g`. sin(2 atan u) = 2u/(1 + u²) for the usual
-    /// pKy4 = 2.
-    fn cornering_stiffness_at(&self, fz: f64, g: f64) -> f64 {
+    /// Kyα [N/rad] and its load slope [1/rad] at load `fz` [N] and γ* = sin γ = `g`. sin(2 atan u) =
+    /// 2u/(1 + u²) for the usual pKy4 = 2.
+    fn cornering_stiffness_at(&self, fz: f64, g: f64) -> Sloped {
         let c = &self.coefficients;
         let camber_factor = 1.0 - c.p_ky3 * g.abs();
         match self.cornering_stiffness_form {
             CorneringStiffnessForm::SineArctan => {
                 let fz0 = self.nominal_load;
+                let u_per_load = 1.0 / ((c.p_ky2 + c.p_ky5 * g * g) * fz0);
                 let u = fz / ((c.p_ky2 + c.p_ky5 * g * g) * fz0);
-                let shape = if c.p_ky4 == 2.0 { 2.0 * u / (1.0 + u * u) } else { (c.p_ky4 * u.atan()).sin() };
-                c.p_ky1 * fz0 * shape * camber_factor
+                let (shape, shape_slope) = if c.p_ky4 == 2.0 {
+                    let v = 1.0 + u * u;
+                    (2.0 * u / v, 2.0 * (1.0 - u * u) / (v * v) * u_per_load)
+                } else {
+                    let (sin, cos) = (c.p_ky4 * u.atan()).sin_cos();
+                    (sin, cos * c.p_ky4 / (1.0 + u * u) * u_per_load)
+                };
+                Sloped {
+                    value: c.p_ky1 * fz0 * shape * camber_factor,
+                    slope: c.p_ky1 * fz0 * shape_slope * camber_factor,
+                }
             }
-            CorneringStiffnessForm::ProportionalToLoad => c.p_ky1 * fz * camber_factor,
+            CorneringStiffnessForm::ProportionalToLoad => {
+                Sloped { value: c.p_ky1 * fz * camber_factor, slope: c.p_ky1 * camber_factor }
+            }
         }
     }
 
@@ -385,64 +433,122 @@ impl MagicFormula {
         (longitudinal, lateral)
     }
 
-    /// Pure longitudinal force Fx0 [N] with the slip stiffness Kxκ [N] at this load.
-    fn longitudinal_pure(&self, fz: f64, dfz: f64, kappa: f64, stiffness: f64, friction_scale: f64) -> f64 {
+    /// Pure longitudinal force Fx0 [N] and its load slope, with the slip stiffness Kxκ [N] at this load.
+    fn longitudinal_pure(
+        &self,
+        fz: f64,
+        dfz: f64,
+        kappa: f64,
+        stiffness: Sloped,
+        friction_scale: f64,
+    ) -> Sloped {
         let c = &self.coefficients;
-        let shifted = kappa + c.p_hx1 + c.p_hx2 * dfz;
-        let peak = (c.p_dx1 + c.p_dx2 * dfz) * friction_scale * fz;
-        let curvature = (c.p_ex1 + c.p_ex2 * dfz + c.p_ex3 * dfz * dfz) * (1.0 - c.p_ex4 * sign(shifted));
+        // d dfz/dFz [1/N].
+        let per_load = 1.0 / self.nominal_load;
+        let shifted = Sloped { value: kappa + c.p_hx1 + c.p_hx2 * dfz, slope: c.p_hx2 * per_load };
+        let friction = c.p_dx1 + c.p_dx2 * dfz;
+        let peak = Sloped {
+            value: friction * friction_scale * fz,
+            slope: (c.p_dx2 * per_load * fz + friction) * friction_scale,
+        };
+        let asymmetry = 1.0 - c.p_ex4 * sign(shifted.value);
+        let curvature = Sloped {
+            value: (c.p_ex1 + c.p_ex2 * dfz + c.p_ex3 * dfz * dfz) * asymmetry,
+            slope: (c.p_ex2 + 2.0 * c.p_ex3 * dfz) * per_load * asymmetry,
+        };
         let b = stiffness_factor(stiffness, c.p_cx1, peak);
-        magic(b, c.p_cx1, peak, curvature, shifted) + fz * (c.p_vx1 + c.p_vx2 * dfz) * friction_scale
+        let shift = c.p_vx1 + c.p_vx2 * dfz;
+        let vertical_shift = Sloped {
+            value: fz * shift * friction_scale,
+            slope: (shift + fz * c.p_vx2 * per_load) * friction_scale,
+        };
+        magic(b, c.p_cx1, peak, curvature, shifted) + vertical_shift
     }
 
     /// Pure lateral force Fy0 [N] at camber sin γ = `g`.
     fn lateral_pure(&self, fz: f64, dfz: f64, alpha: f64, g: f64, friction_scale: f64) -> PureLateral {
         let c = &self.coefficients;
+        // d dfz/dFz [1/N].
+        let per_load = 1.0 / self.nominal_load;
+        // d(Fz (p1 + p2 dfz))/dFz [1] of the terms proportional to the load.
+        let proportional_slope = |p1: f64, p2: f64| p1 + p2 * dfz + fz * p2 * per_load;
         let stiffness = self.cornering_stiffness_at(fz, g);
-        let camber_stiffness = fz * (c.p_ky6 + c.p_ky7 * dfz);
-        let camber_shift = fz * (c.p_vy3 + c.p_vy4 * dfz) * g * friction_scale;
-        let vertical_shift = fz * (c.p_vy1 + c.p_vy2 * dfz) * friction_scale + camber_shift;
-        let camber_horizontal =
-            if stiffness != 0.0 { (camber_stiffness * g - camber_shift) / stiffness } else { 0.0 };
-        let horizontal_shift = c.p_hy1 + c.p_hy2 * dfz + camber_horizontal;
-        let shifted = alpha + horizontal_shift;
-        let friction = (c.p_dy1 + c.p_dy2 * dfz) * (1.0 - c.p_dy3 * g * g) * friction_scale;
-        let peak = friction * fz;
+        let camber_stiffness =
+            Sloped { value: fz * (c.p_ky6 + c.p_ky7 * dfz), slope: proportional_slope(c.p_ky6, c.p_ky7) };
+        let camber_shift = Sloped {
+            value: fz * (c.p_vy3 + c.p_vy4 * dfz) * g * friction_scale,
+            slope: proportional_slope(c.p_vy3, c.p_vy4) * g * friction_scale,
+        };
+        let vertical_shift = Sloped {
+            value: fz * (c.p_vy1 + c.p_vy2 * dfz) * friction_scale,
+            slope: proportional_slope(c.p_vy1, c.p_vy2) * friction_scale,
+        } + camber_shift;
+        let camber_horizontal = if stiffness.value != 0.0 {
+            let value = (camber_stiffness.value * g - camber_shift.value) / stiffness.value;
+            let numerator_slope = camber_stiffness.slope * g - camber_shift.slope;
+            Sloped { value, slope: (numerator_slope - value * stiffness.slope) / stiffness.value }
+        } else {
+            Sloped { value: 0.0, slope: 0.0 }
+        };
+        let horizontal_shift =
+            Sloped { value: c.p_hy1 + c.p_hy2 * dfz, slope: c.p_hy2 * per_load } + camber_horizontal;
+        let shifted = Sloped { value: alpha + horizontal_shift.value, slope: horizontal_shift.slope };
+        let camber_friction = (1.0 - c.p_dy3 * g * g) * friction_scale;
+        let friction = Sloped {
+            value: (c.p_dy1 + c.p_dy2 * dfz) * (1.0 - c.p_dy3 * g * g) * friction_scale,
+            slope: c.p_dy2 * per_load * camber_friction,
+        };
+        let peak = Sloped { value: friction.value * fz, slope: friction.slope * fz + friction.value };
+        let asymmetry = 1.0 + c.p_ey5 * g * g - (c.p_ey3 + c.p_ey4 * g) * sign(shifted.value);
         let curvature =
-            (c.p_ey1 + c.p_ey2 * dfz) * (1.0 + c.p_ey5 * g * g - (c.p_ey3 + c.p_ey4 * g) * sign(shifted));
+            Sloped { value: (c.p_ey1 + c.p_ey2 * dfz) * asymmetry, slope: c.p_ey2 * per_load * asymmetry };
         let b = stiffness_factor(stiffness, c.p_cy1, peak);
         PureLateral {
             force: magic(b, c.p_cy1, peak, curvature, shifted) + vertical_shift,
             friction,
-            stiffness_factor: b,
+            stiffness_factor: b.value,
             shape_factor: c.p_cy1,
-            cornering_stiffness: stiffness,
-            horizontal_shift,
-            vertical_shift,
+            cornering_stiffness: stiffness.value,
+            horizontal_shift: horizontal_shift.value,
+            vertical_shift: vertical_shift.value,
         }
     }
 
     /// Combined-slip Fx and Fy at load `fz` [N] > 0 on a road of friction `friction_scale` = μ/μ_ref > 0.
     pub fn at_load(&self, s: &MagicFormulaSlip, fz: f64, friction_scale: f64) -> MagicFormulaLoaded {
         let c = &self.coefficients;
+        let per_load = 1.0 / self.nominal_load;
         let dfz = (fz - self.nominal_load) / self.nominal_load;
-        let longitudinal_stiffness = fz * (c.p_kx1 + c.p_kx2 * dfz) * (c.p_kx3 * dfz).exp();
+        let growth = (c.p_kx3 * dfz).exp();
+        let per_load_stiffness = c.p_kx1 + c.p_kx2 * dfz;
+        let longitudinal_stiffness = Sloped {
+            value: fz * per_load_stiffness * growth,
+            slope: (per_load_stiffness * (1.0 + fz * c.p_kx3 * per_load) + fz * c.p_kx2 * per_load) * growth,
+        };
         let (longitudinal_weight, lateral_weight) = s.weights.unwrap_or_else(|| self.weights(s, dfz));
-        let longitudinal = longitudinal_weight
-            * self.longitudinal_pure(fz, dfz, s.kappa, longitudinal_stiffness, friction_scale);
+        let longitudinal_pure =
+            self.longitudinal_pure(fz, dfz, s.kappa, longitudinal_stiffness, friction_scale);
         let pure = self.lateral_pure(fz, dfz, s.alpha, s.g, friction_scale);
         // SVyκ: side force induced by longitudinal slip.
-        let slip_induced =
-            pure.friction * fz * (c.r_vy1 + c.r_vy2 * dfz + c.r_vy3 * s.g) * s.slip_induced_shape;
+        let slip_factor = c.r_vy1 + c.r_vy2 * dfz + c.r_vy3 * s.g;
+        let peak = pure.friction.value * fz;
+        let slip_induced = Sloped {
+            value: peak * slip_factor * s.slip_induced_shape,
+            slope: ((pure.friction.slope * fz + pure.friction.value) * slip_factor
+                + peak * c.r_vy2 * per_load)
+                * s.slip_induced_shape,
+        };
         MagicFormulaLoaded {
             fz,
             dfz,
             friction_scale,
-            longitudinal_stiffness,
+            longitudinal_stiffness: longitudinal_stiffness.value,
             lateral_weight,
             pure,
-            longitudinal,
-            lateral: lateral_weight * pure.force + slip_induced,
+            longitudinal: longitudinal_weight * longitudinal_pure.value,
+            lateral: lateral_weight * pure.force.value + slip_induced.value,
+            longitudinal_load_slope: longitudinal_weight * longitudinal_pure.slope,
+            lateral_load_slope: lateral_weight * pure.force.slope + slip_induced.slope,
         }
     }
 
@@ -472,7 +578,8 @@ impl MagicFormula {
         let residual = dr * cos_atan(br * equivalent(residual_slip));
         // The side force without camber: the pure one itself at zero camber.
         let uncambered =
-            if g == 0.0 { pure.force } else { self.lateral_pure(fz, dfz, alpha, 0.0, friction_scale).force };
+            if g == 0.0 { pure.force } else { self.lateral_pure(fz, dfz, alpha, 0.0, friction_scale).force }
+                .value;
         let unbent = l.lateral_weight * uncambered;
         let arm = r0 * (c.s_sz1 + c.s_sz2 * l.lateral / fz0 + (c.s_sz3 + c.s_sz4 * dfz) * g);
         -trail * unbent + residual + arm * l.longitudinal
@@ -628,7 +735,9 @@ mod tests {
             let dy = 1.0489 * (1.0 + 2.8821 * g * g) * fz;
             let x = alpha + 0.0026747 + 0.031415 * g;
             let b = -21.92 * fz / (1.3507 * dy);
-            let expected = magic(b, 1.3507, dy, -0.0074722, x) + fz * (0.037318 - 0.32931 * g);
+            let fixed = |value: f64| Sloped { value, slope: 0.0 };
+            let expected = magic(fixed(b), 1.3507, fixed(dy), fixed(-0.0074722), fixed(x)).value
+                + fz * (0.037318 - 0.32931 * g);
             let input = TireInput { vertical_load: fz, camber: gamma, ..at(0.0, alpha) };
             let got = tire.contact_forces(&input).lateral;
             assert!(relative(got, expected) < 1e-12, "{got} vs {expected}");
@@ -660,6 +769,43 @@ mod tests {
             let textbook =
                 c.p_ky1 * tire.nominal_load * (c.p_ky4 * (fz / (c.p_ky2 * tire.nominal_load)).atan()).sin();
             assert!(relative(tire.cornering_stiffness(fz, 0.0), textbook) < 1e-14, "Fz {fz}");
+        }
+    }
+
+    /// The load slopes dFx/dFz, dFy/dFz are the derivatives: central differences (step 1e-3 N, error
+    /// ~1e-9 relative) agree to 1e-6 of the force per newton, with camber, on both cornering-stiffness
+    /// forms, a pKy4 other than 2, and shifts and a curvature that changes sign with the load.
+    #[test]
+    fn load_slopes_are_the_derivatives() {
+        let mut variants = vec![MagicFormula::table_a3_1(), MagicFormula::commonroad()];
+        let mut other = MagicFormula::table_a3_1();
+        other.coefficients.p_ky4 = 1.7;
+        other.coefficients.p_vx1 = 0.01;
+        other.coefficients.p_vx2 = -0.02;
+        other.coefficients.p_ex4 = 0.3;
+        other.coefficients.p_ey2 = 1.5;
+        variants.push(other);
+        for tire in &variants {
+            for (kappa, alpha, camber) in
+                [(-0.08, 0.06, 0.0), (0.3, -0.2, 0.04), (-0.02, 0.01, -0.03), (-0.9, 0.3, 0.0)]
+            {
+                let slip = tire.slip(kappa, alpha, camber);
+                for fz in [800.0, 3000.0, 4000.0, 7500.0] {
+                    let at = |fz: f64| tire.at_load(&slip, fz, 0.8);
+                    let (below, above, loaded) = (at(fz - 1e-3), at(fz + 1e-3), at(fz));
+                    let longitudinal = (above.longitudinal - below.longitudinal) / 2e-3;
+                    let lateral = (above.lateral - below.lateral) / 2e-3;
+                    let tolerance = 1e-6 * (loaded.longitudinal.abs() + loaded.lateral.abs()) / fz;
+                    assert!(
+                        (loaded.longitudinal_load_slope - longitudinal).abs() <= tolerance,
+                        "{loaded:?} vs {longitudinal} at {kappa}, {alpha}, {camber}, {fz} N"
+                    );
+                    assert!(
+                        (loaded.lateral_load_slope - lateral).abs() <= tolerance,
+                        "{loaded:?} vs {lateral} at {kappa}, {alpha}, {camber}, {fz} N"
+                    );
+                }
+            }
         }
     }
 
