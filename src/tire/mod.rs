@@ -277,6 +277,29 @@ impl TireModelKind {
         }
     }
 
+    /// dFx/dFz, dFy/dFz [1] at `input`, whose [`Self::at_load`] is `loaded`, for a vehicle model's
+    /// Newton iteration on its loads: the Magic Formula's own derivative; for the other models a
+    /// forward difference over 1e-6 of the load, one more evaluation of these cheap models (exact
+    /// inside a look-up table's load interval, within ~1e-6 of the smooth load dependence of the
+    /// others). 0 at no load.
+    pub fn load_slopes(
+        &self,
+        prepared: &PreparedSlip,
+        input: &TireInput,
+        loaded: &LoadedForces,
+    ) -> (f64, f64) {
+        match loaded {
+            LoadedForces::MagicFormula(l) => (l.longitudinal_load_slope, l.lateral_load_slope),
+            LoadedForces::Contact(_) if input.vertical_load <= 0.0 => (0.0, 0.0),
+            LoadedForces::Contact(c) => {
+                let load = input.vertical_load * (1.0 + 1e-6);
+                let (fx, fy) = self.at_load(prepared, &TireInput { vertical_load: load, ..*input }).planar();
+                let step = load - input.vertical_load;
+                ((fx - c.longitudinal) / step, (fy - c.lateral) / step)
+            }
+        }
+    }
+
     /// All contact forces of an evaluation at one load: the same as [`TireModel::contact_forces`].
     pub fn complete(&self, prepared: &PreparedSlip, loaded: &LoadedForces) -> ContactForces {
         match (loaded, self, prepared) {
@@ -336,6 +359,41 @@ mod tests {
         assert!((iso_slip_angle(20.0, 20.0, 0.1) - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
         assert!(iso_slip_angle(0.0, 1.0, 0.1).is_finite());
         assert!(iso_slip_angle(-20.0, 1.0, 0.1) > 0.0);
+    }
+
+    /// Every model's load slopes agree with central differences of its forces over ±1 N (the Magic
+    /// Formula's are exact, the others' forward differences), at combined slip on a 4.5 kN load
+    /// (inside an interval of the look-up table's loads), to 1e-4: a Newton step on the load transfer
+    /// leaves about that share of the load-transfer gain (~0.2) times its start's distance.
+    #[test]
+    fn load_slopes_are_the_forces_derivatives_in_the_load() {
+        let models = [
+            ("linear", TireModelKind::Linear(Linear::default())),
+            ("Dugoff", TireModelKind::Dugoff(Dugoff::default())),
+            ("Magic Formula", TireModelKind::MagicFormula(Box::default())),
+            ("Calspan", TireModelKind::Calspan(Calspan::default())),
+            ("look-up table", TireModelKind::Lookup(LookupTire::default())),
+        ];
+        for (name, model) in models {
+            let input = TireInput {
+                vertical_load: 4500.0,
+                longitudinal_slip: -0.05,
+                slip_angle: 0.03,
+                ..TireInput::default()
+            };
+            let prepared = model.prepare(&input);
+            let at =
+                |load: f64| model.at_load(&prepared, &TireInput { vertical_load: load, ..input }).planar();
+            let slopes = model.load_slopes(&prepared, &input, &model.at_load(&prepared, &input));
+            let (above, below) = (at(input.vertical_load + 1.0), at(input.vertical_load - 1.0));
+            let central = ((above.0 - below.0) / 2.0, (above.1 - below.1) / 2.0);
+            for (slope, central) in [(slopes.0, central.0), (slopes.1, central.1)] {
+                assert!(
+                    (slope - central).abs() <= 1e-4 * central.abs() + 1e-9,
+                    "{name}: {slope} vs {central}"
+                );
+            }
+        }
     }
 
     /// The enum forwards to the model it holds, and Tire adds the rolling resistance.

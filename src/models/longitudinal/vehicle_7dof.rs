@@ -13,8 +13,9 @@
 //! Fz_i           = m g l_other/(2L) ∓ m h a_x/(2L) ∓ m h a_y (l_other/L)/t_axle     (front −, left −)
 //! ```
 //!
-//! The loads depend on the accelerations they produce: the pair (a_x, a_y) is solved (Newton's method
-//! with secant slopes dF/dFz per tire, from the previous substep's value) in every evaluation.
+//! The loads depend on the accelerations they produce: the pair (a_x, a_y) is solved in every
+//! evaluation by Newton steps (each tire's slope dF/dFz) from a start carried from substep to
+//! substep, without a convergence test (see [`REFINED_STEP`]).
 
 use super::brake::TestBrake;
 use super::road_load::{Aerodynamics, TireSetup, VehicleTire};
@@ -89,9 +90,22 @@ const FORCE_INPUTS: [&str; 6] = [
     FRICTION_INPUTS[3],
 ];
 
-/// Solution of the load transfer: tolerance on the accelerations [m/s²], iteration limit.
-const LOAD_TRANSFER_TOLERANCE: f64 = 1e-9;
-const LOAD_TRANSFER_ITERATIONS: usize = 60;
+/// The load transfer's Newton iteration never stops on a convergence test: a test flips its count of
+/// steps on a last-bit difference of the forces (glibc's and Windows' libm differ there) and so moves
+/// the result by up to its tolerance. Every solve takes one step from the start carried over from the
+/// last substep end; from a start Δa [m/s²] off the solution that leaves about c Δa², c ≈ 4e-4 s²/m
+/// for the shipped Magic Formula sets (the load sensitivity's curvature times the load transfer per
+/// m/s²): ~1e-10 m/s² for the ~1e-3 m/s² the accelerations change in a 0.1 ms substep. Where the
+/// step that would follow is longer than this [m/s²] (a start far off: brake application, Model
+/// Exchange's longer steps, the first instant), further steps are blended in by a weight that rises
+/// smoothly (C¹) from 0 at this length to 1 at twice it, so the result stays a smooth function of
+/// the inputs and is solved to about this, as a 1e-9 m/s² tolerance did.
+const REFINED_STEP: f64 = 1e-9;
+/// Steps beyond the first at most (from an unusable start; 1 or 2 from any start the model sees).
+const MAX_REFINEMENTS: usize = 8;
+/// Newton steps at each substep end, and after the discrete logic changed the state, from the old
+/// start to the next one (a fixed count: the start is a smooth function of the inputs too).
+const SETTLE_STEPS: usize = 1;
 
 /// One corner: its inputs, brake state and outputs.
 #[derive(Debug, Clone, Default)]
@@ -187,8 +201,12 @@ pub struct Vehicle7Dof {
     brake_torque: f64,
     corners: [Corner; 4],
     standstill: Standstill,
-    /// Accelerations (a_x, a_y) of the previous substep, the start of the load-transfer iteration [m/s²].
+    /// Accelerations (a_x, a_y) [m/s²] where every load-transfer solve starts: the settled solution
+    /// of the last substep end (part of the FMU state, as the results depend on it by ~c Δa²).
     load_transfer_start: [f64; 2],
+    /// The forces at `load_transfer_start` and their key, from the settle that chose that start: the
+    /// first evaluation of every solve from it at that instant and state.
+    start_forces: Option<(MotionKey, PlanarForces)>,
     /// The last motion computed and its key: the discrete update at a substep's end, the first stage of
     /// the next substep and the outputs at a communication point all ask for the same motion.
     last_motion: std::cell::Cell<Option<(MotionKey, Motion)>>,
@@ -214,13 +232,15 @@ struct WheelKinematics {
     prepared: PreparedSlip,
 }
 
-/// Loads [N] of assumed accelerations, the tire forces under them and the accelerations (a_x, a_y)
-/// [m/s²] they produce.
+/// Loads [N] of assumed accelerations (a_x, a_y) [m/s²], the tire forces under them and the
+/// accelerations they produce.
+#[derive(Debug, Clone, Copy)]
 struct PlanarForces {
     loads: [f64; 4],
+    assumed: [f64; 2],
     tires: [LoadedForces; 4],
-    /// Each tire's force in body axes [N].
-    body: [[f64; 2]; 4],
+    /// Each tire's dF/dFz in body axes [1].
+    load_slopes: [[f64; 2]; 4],
     acceleration: [f64; 2],
 }
 
@@ -243,6 +263,36 @@ struct Motion {
     /// Applied brake and wheel torques except the brake [N m].
     brakes: [f64; 4],
     free_torques: [f64; 4],
+}
+
+impl Motion {
+    /// Every quantity of `self` moved by `weight` [1] towards `other`'s (the steer, the slips and the
+    /// applied torques are the same in both): the balances of forces, moments and loads are linear in
+    /// them, so a blend keeps them.
+    fn blend(&self, other: &Motion, weight: f64) -> Motion {
+        let lerp = |a: f64, b: f64| a + weight * (b - a);
+        let each = |a: &[f64; 4], b: &[f64; 4]| std::array::from_fn(|i| lerp(a[i], b[i]));
+        let tires = std::array::from_fn(|i| {
+            let (a, b) = (&self.tires[i], &other.tires[i]);
+            TireForces {
+                longitudinal: lerp(a.longitudinal, b.longitudinal),
+                lateral: lerp(a.lateral, b.lateral),
+                aligning_moment: lerp(a.aligning_moment, b.aligning_moment),
+                rolling_resistance: lerp(a.rolling_resistance, b.rolling_resistance),
+            }
+        });
+        Motion {
+            loads: each(&self.loads, &other.loads),
+            tires,
+            acceleration: [
+                lerp(self.acceleration[0], other.acceleration[0]),
+                lerp(self.acceleration[1], other.acceleration[1]),
+            ],
+            yaw_acceleration: lerp(self.yaw_acceleration, other.yaw_acceleration),
+            free_torques: each(&self.free_torques, &other.free_torques),
+            ..*self
+        }
+    }
 }
 
 impl Vehicle7Dof {
@@ -326,36 +376,33 @@ impl Vehicle7Dof {
         })
     }
 
-    /// Tire forces at the loads of assumed accelerations `assumed`, and the accelerations (a_x, a_y)
-    /// [m/s²] they produce.
+    /// Tire forces at the loads of assumed accelerations `assumed`, their load slopes, and the
+    /// accelerations (a_x, a_y) [m/s²] they produce.
     fn planar_forces(&self, wheels: &[WheelKinematics; 4], drag: f64, assumed: [f64; 2]) -> PlanarForces {
+        let model = &self.tire.tire.model;
         let loads = self.loads(assumed);
         let (mut force_x, mut force_y) = (-drag, 0.0);
-        let mut body = [[0.0; 2]; 4];
+        let mut load_slopes = [[0.0; 2]; 4];
         let tires = std::array::from_fn(|i| {
             let w = &wheels[i];
-            let loaded =
-                self.tire.tire.model.at_load(&w.prepared, &TireInput { vertical_load: loads[i], ..w.input });
-            let (fx, fy) = loaded.planar();
-            body[i] = [fx * w.cos - fy * w.sin, fx * w.sin + fy * w.cos];
-            force_x += body[i][0];
-            force_y += body[i][1];
+            let to_body = |(fx, fy): (f64, f64)| [fx * w.cos - fy * w.sin, fx * w.sin + fy * w.cos];
+            let input = TireInput { vertical_load: loads[i], ..w.input };
+            let loaded = model.at_load(&w.prepared, &input);
+            let [fx, fy] = to_body(loaded.planar());
+            load_slopes[i] = to_body(model.load_slopes(&w.prepared, &input, &loaded));
+            force_x += fx;
+            force_y += fy;
             loaded
         });
-        PlanarForces { loads, tires, body, acceleration: [force_x / self.mass, force_y / self.mass] }
+        let acceleration = [force_x / self.mass, force_y / self.mass];
+        PlanarForces { loads, assumed, tires, load_slopes, acceleration }
     }
 
-    /// The motion with loads consistent with the accelerations they produce: the root of
-    /// g(a) = A(a) − a, with A the accelerations that the loads of assumed accelerations a produce,
-    /// found by Newton's method from the previous substep's accelerations. A is linear in each tire's
-    /// force and the loads are linear in a, so dA/da = (1/m) Σ dF_i/dFz_i ⊗ dFz_i/da needs only one
-    /// slope per tire: F_i/Fz_i for the first step, then the secant through that tire's last two loads
-    /// (two or three evaluations where a 2-D secant update took three to five). Only Fx and Fy enter A:
-    /// the aligning moments are completed once, at the solution.
-    fn motion(&self, t: f64, x: &[f64]) -> Motion {
-        let steer = self.steering.at(t);
+    /// Everything the motion at time `t` and state `x` depends on besides the parameters, with the
+    /// current start of the load transfer.
+    fn motion_key(&self, t: f64, x: &[f64]) -> MotionKey {
         let mut key = [0.0; 23];
-        key[0] = steer;
+        key[0] = self.steering.at(t);
         for i in 0..4 {
             (key[1 + 2 * i], key[2 + 2 * i]) = self.torques(t, i);
             key[9 + i] = self.corners[i].friction_scale;
@@ -363,74 +410,128 @@ impl Vehicle7Dof {
         key[13] = self.tire.friction;
         key[14..21].copy_from_slice(&x[VX..WHEELS + 4]);
         key[21..23].copy_from_slice(&self.load_transfer_start);
-        let key = key.map(f64::to_bits);
+        key.map(f64::to_bits)
+    }
+
+    /// The motion at time `t` and state `x` from the current start of the load transfer, kept: the
+    /// substep end computes it for the discrete update, the next substep's first stage and the
+    /// outputs.
+    fn motion(&self, t: f64, x: &[f64]) -> Motion {
+        let key = self.motion_key(t, x);
         if let Some((last, motion)) = self.last_motion.get() {
             if last == key {
                 return motion;
             }
         }
-        let motion = self.solve_motion(t, steer, x);
+        let steer = self.steering.at(t);
+        self.solve_motion(key, t, steer, &self.wheels(steer, x), self.aero.drag(x[VX], 0.0))
+    }
+
+    /// [`Self::motion`] computed and kept under `key`: one Newton step of the load transfer from the
+    /// start, refined by [`Self::refined`].
+    fn solve_motion(
+        &self,
+        key: MotionKey,
+        t: f64,
+        steer: f64,
+        wheels: &[WheelKinematics; 4],
+        drag: f64,
+    ) -> Motion {
+        let forces = self.load_transfer_steps(key, wheels, drag, 1);
+        let motion = self.refined(t, steer, wheels, drag, &forces, MAX_REFINEMENTS);
         self.last_motion.set(Some((key, motion)));
         motion
     }
 
-    /// [`Self::motion`] computed afresh.
-    fn solve_motion(&self, t: f64, steer: f64, x: &[f64]) -> Motion {
+    /// The motion of `forces`, blended with that of the next Newton step (itself refined, up to
+    /// `refinements` deep) by the weight of [`REFINED_STEP`] for the length of that step.
+    fn refined(
+        &self,
+        t: f64,
+        steer: f64,
+        wheels: &[WheelKinematics; 4],
+        drag: f64,
+        forces: &PlanarForces,
+        refinements: usize,
+    ) -> Motion {
+        let step = self.newton_step(forces);
+        // max(|Δa_x|, |Δa_y|) rather than a hypot, which is a libm call.
+        let u = step[0].abs().max(step[1].abs()) / REFINED_STEP - 1.0;
+        if u <= 0.0 || refinements == 0 {
+            return self.complete(t, steer, wheels, forces);
+        }
+        let next =
+            self.planar_forces(wheels, drag, [forces.assumed[0] + step[0], forces.assumed[1] + step[1]]);
+        let deeper = self.refined(t, steer, wheels, drag, &next, refinements - 1);
+        if u >= 1.0 {
+            deeper
+        } else {
+            self.complete(t, steer, wheels, forces).blend(&deeper, u * u * (3.0 - 2.0 * u))
+        }
+    }
+
+    /// Moves the start of the load transfer [`SETTLE_STEPS`] Newton steps on at time `t` and state
+    /// `x`, keeps the forces there as the first evaluation of every solve from it, and solves the
+    /// motion from it, which the discrete update, the next substep's first stage and the outputs then
+    /// find kept.
+    fn settle(&mut self, t: f64, x: &[f64]) {
+        let steer = self.steering.at(t);
         let wheels = self.wheels(steer, x);
         let drag = self.aero.drag(x[VX], 0.0);
-        let mut assumed = self.load_transfer_start;
-        let mut forces = self.planar_forces(&wheels, drag, assumed);
-        let residual = |f: &PlanarForces, a: [f64; 2]| [f.acceleration[0] - a[0], f.acceleration[1] - a[1]];
-        let mut g = residual(&forces, assumed);
-        // dF_i/dFz_i per tire in body axes [1]: the forces' proportion to the load to start with, then
-        // secants through the last two loads of that tire.
-        let mut slopes: [[f64; 2]; 4] = std::array::from_fn(|i| {
-            let load = forces.loads[i];
-            if load > 0.0 {
-                [forces.body[i][0] / load, forces.body[i][1] / load]
-            } else {
-                [0.0; 2]
-            }
-        });
-        for _ in 0..LOAD_TRANSFER_ITERATIONS {
-            if g[0].abs().max(g[1].abs()) <= LOAD_TRANSFER_TOLERANCE {
-                break;
-            }
-            // Newton step on g with dg/da = (1/m) Σ slope_i ⊗ dFz_i/da − I (row-major).
-            let mut jacobian = [-1.0, 0.0, 0.0, -1.0];
-            for (i, slope) in slopes.iter().enumerate() {
-                if forces.loads[i] > 0.0 {
-                    let transfer = self.load_transfer(i);
-                    jacobian[0] += slope[0] * transfer[0] / self.mass;
-                    jacobian[1] += slope[0] * transfer[1] / self.mass;
-                    jacobian[2] += slope[1] * transfer[0] / self.mass;
-                    jacobian[3] += slope[1] * transfer[1] / self.mass;
-                }
-            }
-            let det = jacobian[0] * jacobian[3] - jacobian[1] * jacobian[2];
-            let step = if det.abs() > 1e-12 {
-                [
-                    -(jacobian[3] * g[0] - jacobian[1] * g[1]) / det,
-                    -(-jacobian[2] * g[0] + jacobian[0] * g[1]) / det,
-                ]
-            } else {
-                g
-            };
-            assumed = [assumed[0] + step[0], assumed[1] + step[1]];
-            let next = self.planar_forces(&wheels, drag, assumed);
-            for (i, slope) in slopes.iter_mut().enumerate() {
-                let change = next.loads[i] - forces.loads[i];
-                if change != 0.0 {
-                    *slope = [
-                        (next.body[i][0] - forces.body[i][0]) / change,
-                        (next.body[i][1] - forces.body[i][1]) / change,
-                    ];
-                }
-            }
-            forces = next;
-            g = residual(&forces, assumed);
+        let forces = self.load_transfer_steps(self.motion_key(t, x), &wheels, drag, SETTLE_STEPS);
+        self.load_transfer_start = forces.assumed;
+        let key = self.motion_key(t, x);
+        self.start_forces = Some((key, forces));
+        self.solve_motion(key, t, steer, &wheels, drag);
+    }
+
+    /// The forces after `steps` Newton steps on the root of g(a) = A(a) − a from the start, A being
+    /// the accelerations that the loads of assumed accelerations a produce; `key` is that of the
+    /// motion, for the forces at the start kept by [`Self::settle`]. A is linear in each tire's force
+    /// and the loads are linear in a, so dA/da = (1/m) Σ dF_i/dFz_i ⊗ dFz_i/da needs one load slope
+    /// per tire. Only Fx and Fy enter A: the aligning moments are completed at the steps a motion uses.
+    fn load_transfer_steps(
+        &self,
+        key: MotionKey,
+        wheels: &[WheelKinematics; 4],
+        drag: f64,
+        steps: usize,
+    ) -> PlanarForces {
+        let mut forces = match self.start_forces {
+            Some((start_key, forces)) if start_key == key => forces,
+            _ => self.planar_forces(wheels, drag, self.load_transfer_start),
+        };
+        for _ in 0..steps {
+            let step = self.newton_step(&forces);
+            forces =
+                self.planar_forces(wheels, drag, [forces.assumed[0] + step[0], forces.assumed[1] + step[1]]);
         }
-        self.complete(t, steer, &wheels, &forces)
+        forces
+    }
+
+    /// The Newton step [m/s²] on g(a) = A(a) − a from the accelerations `forces` assumed, with
+    /// dg/da = (1/m) Σ slope_i ⊗ dFz_i/da − I; a lifted wheel's load does not follow a.
+    fn newton_step(&self, forces: &PlanarForces) -> [f64; 2] {
+        let g = [forces.acceleration[0] - forces.assumed[0], forces.acceleration[1] - forces.assumed[1]];
+        let mut jacobian = [-1.0, 0.0, 0.0, -1.0]; // row-major
+        for (i, slope) in forces.load_slopes.iter().enumerate() {
+            if forces.loads[i] > 0.0 {
+                let transfer = self.load_transfer(i);
+                jacobian[0] += slope[0] * transfer[0] / self.mass;
+                jacobian[1] += slope[0] * transfer[1] / self.mass;
+                jacobian[2] += slope[1] * transfer[0] / self.mass;
+                jacobian[3] += slope[1] * transfer[1] / self.mass;
+            }
+        }
+        let det = jacobian[0] * jacobian[3] - jacobian[1] * jacobian[2];
+        if det.abs() > 1e-12 {
+            [
+                -(jacobian[3] * g[0] - jacobian[1] * g[1]) / det,
+                -(-jacobian[2] * g[0] + jacobian[0] * g[1]) / det,
+            ]
+        } else {
+            g
+        }
     }
 
     /// Aligning moments, rolling resistance, the yaw acceleration and the wheel torques of a solution.
@@ -547,7 +648,7 @@ impl Model for Vehicle7Dof {
 
 Body: m (vx' - vy r) = sum Fx_b - F_aero, m (vy' + vx r) = sum Fy_b, Iz r' = sum (x_i Fy_b,i - y_i Fx_b,i) + sum Mz_i, with the tire forces rotated from wheel into body axes by the steer angle of the front wheels (parallel steering: both front wheels turn by the road-wheel angle). Wheels: I_w omega_i' = T_drive,i - T_b,i sgn(omega_i) - r Fx_i + r F_rr,i, rolling resistance as a moment on the wheel. The slips are computed in wheel axes from the wheel-centre velocity (vx - y_i r, vy + x_i r): kappa = (r omega - v_cx)/max(|v_cx|, low_speed_threshold), alpha = atan(v_cy/max(|v_cx|, low_speed_threshold)) (ISO signs); the tire model (tire_model) and its rolling resistance come from the tire library, on a road of friction friction_coefficient times each wheel's friction_scale.
 
-Loads: static m g l_r/(2L) per front wheel and m g l_f/(2L) per rear wheel, minus/plus m h a_x/(2L) front/rear (longitudinal transfer) and minus/plus m h a_y (l_other/L)/t_axle on the left/right wheels (lateral transfer, rigid body without roll centres), with a_x = vx' - vy r and a_y = vy' + vx r. Because the loads change the forces that cause the accelerations, each evaluation solves for consistent accelerations (Newton's method with secant estimates of each tire's force-load slope, to 1e-9 m/s^2), starting from the previous substep's values. A wheel that would get a negative load is lifted (load 0).
+Loads: static m g l_r/(2L) per front wheel and m g l_f/(2L) per rear wheel, minus/plus m h a_x/(2L) front/rear (longitudinal transfer) and minus/plus m h a_y (l_other/L)/t_axle on the left/right wheels (lateral transfer, rigid body without roll centres), with a_x = vx' - vy r and a_y = vy' + vx r. Because the loads change the forces that cause the accelerations, each evaluation solves for consistent accelerations by Newton's method (with each tire's force-load slope: the Magic Formula's own derivative, a difference quotient for the other tire models) from a start that a step at the end of every substep moves to that instant's solution: one step, and where the step after it would be longer than 1e-9 m/s^2 further steps blended in with a weight rising smoothly from 0 at 1e-9 to 1 at 2e-9 m/s^2. There is no convergence test, so the results are smooth functions of the states and inputs (a test would switch its number of steps on last-bit differences between platforms). A wheel that would get a negative load is lifted (load 0).
 
 Drive and brakes: drive_torque goes to the axles in the ratio drive_torque_front_share (CommonRoad's T_se) and through an open differential, half to each wheel of an axle; brake_torque is split by brake_torque_front_share (T_sb), half per wheel; the per-wheel inputs are added. Each brake is Coulomb friction that locks its wheel at rest while it can hold it. Low speed: the slips are regularised below low_speed_threshold; when the vehicle's speed, yaw motion and every wheel's rolling speed fall below 1/100 of that threshold (the creep speed that the zero-slip force offsets of a Magic Formula set leave is smaller) and every brake holds its wheel against its drive torque, the vehicle is at rest exactly and stays there until a drive torque exceeds its brake. Each wheel locking or breaking away, the standstill and the brake being applied or released are state events, the sign changes of six event indicators. Eight more mark where a tire force has a kink in time, so that no integrator steps across one (they change nothing): each wheel's slips passing a node of a look-up table tire (none for the smooth tire models) and each wheel's forward speed passing low_speed_threshold (where the slips' max(|v_cx|, v_low) switches). All are located inside the integration step in Co-Simulation (to 1e-12 s) and by the importer's root finder in Model Exchange.
 
@@ -725,6 +826,7 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
 
     fn update_parameters(&mut self) {
         self.tire.update();
+        self.start_forces = None;
         self.last_motion.set(None);
     }
 
@@ -792,10 +894,10 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         }
     }
 
-    /// The warm start of the load-transfer iteration follows the motion from substep to substep.
+    /// The start of the load transfer follows the motion from substep to substep.
     fn completed_step(&mut self, t: f64, x: &[f64]) {
         if !self.standstill.holds(Self::at_zero(x), self.held_at_rest(t)) {
-            self.load_transfer_start = self.motion(t, x).acceleration;
+            self.settle(t, x);
         }
     }
 
@@ -807,7 +909,9 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
             for i in 0..4 {
                 self.corners[i].brake.update(&mut x[WHEELS + i], motion.free_torques[i], motion.brakes[i]);
             }
-            self.load_transfer_start = motion.acceleration;
+            // Settled again after the discrete changes (a wheel locked, a built-in input stepped),
+            // which can move the accelerations by m/s², so that the next substep starts close.
+            self.settle(t, x);
         }
         let low = self.tire.low_speed;
         let slow = self.standstill_speeds(x).iter().all(|&speed| Standstill::slow(speed, low));
@@ -900,13 +1004,22 @@ mod tests {
             .collect()
     }
 
+    /// The model without its kept forces and motions, as a restored FMU state starts.
+    fn fresh(model: &Vehicle7Dof) -> Vehicle7Dof {
+        let mut fresh = model.clone();
+        fresh.update_parameters();
+        fresh
+    }
+
     /// The solution is consistent: the loads are the quasi-static ones of the accelerations it returns,
-    /// within the iteration's tolerance times the load transfer per m/s² (m h/(2L) ≈ 120 kg here, plus
-    /// the lateral share), and the kept motion is the one a fresh solve gives, bit for bit.
+    /// within 1e-9 m/s² times the load transfer per m/s² (m h/(2L) ≈ 120 kg here, plus the lateral
+    /// share), and the kept motion, from the forces the substep end kept, is the one a fresh solve
+    /// gives, bit for bit.
     #[test]
     fn load_transfer_is_consistent_and_kept_motion_is_fresh() {
         let (_, snapshot) = braking_in_a_turn();
         let (model, x, t) = (&snapshot.model, &snapshot.x, snapshot.time);
+        assert!(model.start_forces.is_some(), "the substep end keeps the forces at the new start");
         let motion = model.motion(t, x);
         assert!(
             motion.acceleration[0] < -3.0 && motion.acceleration[1].abs() > 1.0,
@@ -917,8 +1030,64 @@ mod tests {
         for (load, expected) in motion.loads.iter().zip(expected) {
             assert!((load - expected).abs() <= 1e-9 * 1000.0, "{load} vs {expected}");
         }
-        let fresh = model.solve_motion(t, model.steering.at(t), x);
-        assert_eq!(bits(&model.motion(t, x)), bits(&fresh));
+        assert_eq!(bits(&model.motion(t, x)), bits(&fresh(model).motion(t, x)));
+    }
+
+    /// The solve is smooth in its start: moving the start by up to 1e-9 m/s² (where a convergence
+    /// test's tolerance sat, whose count of steps a last bit could change) moves the accelerations by
+    /// round-off only, as a fixed count of Newton steps leaves ~c Δa² of the start's distance Δa. The
+    /// yaw acceleration's scale is that of the accelerations over the lever l_f [1/m] (the moments it
+    /// sums are that large, its value in the turn smaller).
+    #[test]
+    fn load_transfer_is_smooth_in_its_start() {
+        let (_, snapshot) = braking_in_a_turn();
+        let (t, x, start) = (snapshot.time, &snapshot.x, snapshot.model.load_transfer_start);
+        let reference = snapshot.model.motion(t, x);
+        let scale = reference.acceleration[0].hypot(reference.acceleration[1]);
+        for k in -10..=10 {
+            let mut model = fresh(&snapshot.model);
+            let shift = f64::from(k) * 1e-10;
+            model.load_transfer_start = [start[0] + shift, start[1] - shift];
+            let motion = model.motion(t, x);
+            for (value, expected) in motion.acceleration.iter().zip(reference.acceleration) {
+                assert!(
+                    (value - expected).abs() <= 1e-14 * scale,
+                    "start moved by {shift:e}: {value} vs {expected}"
+                );
+            }
+            let yaw = (motion.yaw_acceleration - reference.yaw_acceleration).abs();
+            assert!(
+                yaw <= 1e-14 * scale / model.cg_to_front_axle,
+                "start moved by {shift:e}: r' moved {yaw:e}"
+            );
+        }
+    }
+
+    /// Starts far enough off that more steps are blended in (the step after the first one longer
+    /// than 1e-9 m/s²: Δa ~ 1.6e-3 m/s²) leave no jump: over starts 1e-4 .. 1e-2 m/s² off, each 0.02 %
+    /// farther than the last, the accelerations change by < 1e-11 m/s² (a count that a tolerance of
+    /// 1e-9 m/s² switched would jump by ~2e-10 m/s²), and they are solved to 1e-9 m/s² throughout.
+    #[test]
+    fn refinement_is_continuous_in_the_start() {
+        let (_, snapshot) = braking_in_a_turn();
+        let (t, x, start) = (snapshot.time, &snapshot.x, snapshot.model.load_transfer_start);
+        let solution = snapshot.model.motion(t, x).acceleration;
+        let at = |offset: f64| {
+            let mut model = fresh(&snapshot.model);
+            model.load_transfer_start = [start[0] + offset, start[1] - offset];
+            model.motion(t, x).acceleration
+        };
+        let (mut offset, mut last) = (1e-4, at(1e-4));
+        while offset < 1e-2 {
+            offset *= 1.0002;
+            let next = at(offset);
+            for k in 0..2 {
+                let jump = (next[k] - last[k]).abs();
+                assert!(jump < 1e-11, "start {offset:e} m/s2 off: a[{k}] moved {jump:e} m/s2");
+                assert!((next[k] - solution[k]).abs() <= 1e-9, "start {offset:e} m/s2 off: {next:?}");
+            }
+            last = next;
+        }
     }
 
     /// Every input is in the key of the kept motion: after changing any of the 16 Real inputs (each
@@ -934,8 +1103,7 @@ mod tests {
             let mut s = snapshot.clone();
             assert!(write(access, &mut s, &Value::Real(start + 0.1)));
             let kept = bits(&s.model.motion(t, &s.x));
-            let fresh = bits(&s.model.solve_motion(t, s.model.steering.at(t), &s.x));
-            assert_eq!(kept, fresh, "{}", spec.name);
+            assert_eq!(kept, bits(&fresh(&s.model).motion(t, &s.x)), "{}", spec.name);
             inputs += 1;
             changed += usize::from(kept != before);
         }
