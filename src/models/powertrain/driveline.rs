@@ -1,7 +1,7 @@
 //! The parts of the automatic-transmission driveline (book §4.4; reference sheet §7.1): engine torque
 //! map, torque converter, 4-speed gearbox with its shift schedule, and the data tables behind them.
 
-use super::tables::{column, read_columns, read_map, Table1d, Table2d};
+use super::tables::{column, read_columns, read_map, Location, Table1d, Table2d};
 use crate::clock;
 use std::path::Path;
 
@@ -21,10 +21,12 @@ pub const TABLE_FILES: [(&str, &[u8]); 4] = [
 pub struct Tables {
     /// Engine torque [N m] over throttle [1] (rows) and engine speed [rad/s] (columns).
     pub engine_torque: Table2d,
-    /// Capacity factor K = ω_engine / sqrt(T_impeller) [(rad/s)/sqrt(N m)] over the speed ratio [1].
-    pub capacity_factor: Table1d,
-    /// Torque ratio T_turbine / T_impeller [1] over the speed ratio [1].
-    pub torque_ratio: Table1d,
+    /// The converter's speed-ratio axis [1], and over it the capacity factor K = ω_engine /
+    /// sqrt(T_impeller) [(rad/s)/sqrt(N m)] and the torque ratio T_turbine / T_impeller [1]: one
+    /// axis, so that each speed ratio is located once for both.
+    speed_ratio: Vec<f64>,
+    capacity_factor: Vec<f64>,
+    torque_ratio: Vec<f64>,
     /// `upshift[g]`: vehicle speed [m/s] above which gear g + 1 shifts up, over throttle [1].
     pub upshift: Vec<Table1d>,
     /// `downshift[g]`: vehicle speed [m/s] below which gear g + 2 shifts down, over throttle [1].
@@ -61,11 +63,12 @@ impl Tables {
         };
         let tables = Tables {
             engine_torque: read_map(engine_name, engine, "engine_torque")?,
-            capacity_factor: column(&converter, 1),
-            torque_ratio: column(&converter, 2),
+            capacity_floor: 0.01 * converter[1].iter().copied().fold(f64::INFINITY, f64::min),
+            speed_ratio: converter[0].clone(),
+            capacity_factor: converter[1].clone(),
+            torque_ratio: converter[2].clone(),
             upshift: schedule(up_name, up, gear_names(|g| g, |g| g + 1))?,
             downshift: schedule(down_name, down, gear_names(|g| g + 1, |g| g))?,
-            capacity_floor: 0.01 * column(&converter, 1).min_value(),
         };
         tables.check_hysteresis(up_name, down_name)?;
         Ok(tables)
@@ -120,9 +123,10 @@ impl Tables {
     /// Impeller and turbine torque at `engine_speed` [rad/s] and `speed_ratio` = turbine/engine speed:
     /// T_impeller = (ω_engine / K(SR))², T_turbine = TR(SR) T_impeller.
     pub fn converter(&self, engine_speed: f64, speed_ratio: f64) -> ConverterTorques {
-        let k = self.capacity_factor.eval(speed_ratio).max(self.capacity_floor);
+        let at = Location::on(&self.speed_ratio, speed_ratio);
+        let k = at.of(&self.capacity_factor).max(self.capacity_floor);
         let impeller = (engine_speed / k).powi(2);
-        ConverterTorques { impeller, turbine: self.torque_ratio.eval(speed_ratio) * impeller }
+        ConverterTorques { impeller, turbine: at.of(&self.torque_ratio) * impeller }
     }
 
     /// Vehicle speed [m/s] above which `gear` shifts up at `throttle` (infinite in top gear).

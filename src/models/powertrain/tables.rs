@@ -50,32 +50,39 @@ pub struct Table2d {
     pub z: Vec<Vec<f64>>,
 }
 
-/// The interval i (so that axis[i] <= v < axis[i + 1], clamped to the first and last interval) and the
-/// weight of its right end; the weight is < 0 or > 1 outside the axis (linear extrapolation).
-fn locate(axis: &[f64], v: f64) -> (usize, f64) {
-    let i = nodes::interval(axis, v);
-    (i, (v - axis[i]) / (axis[i + 1] - axis[i]))
+/// Where a value lies on an axis: the interval i (axis[i] <= v < axis[i + 1], clamped to the first and
+/// last interval) and the weight of its right end, < 0 or > 1 outside the axis (linear
+/// extrapolation). Columns over one axis share one location.
+#[derive(Debug, Clone, Copy)]
+pub struct Location {
+    interval: usize,
+    weight: f64,
+}
+
+impl Location {
+    pub fn on(axis: &[f64], v: f64) -> Self {
+        let i = nodes::interval(axis, v);
+        Location { interval: i, weight: (v - axis[i]) / (axis[i + 1] - axis[i]) }
+    }
+
+    /// The value at this location of `values`, one per node of the axis.
+    pub fn of(self, values: &[f64]) -> f64 {
+        let i = self.interval;
+        values[i] + self.weight * (values[i + 1] - values[i])
+    }
 }
 
 impl Table1d {
     pub fn eval(&self, x: f64) -> f64 {
-        let (i, w) = locate(&self.x, x);
-        self.y[i] + w * (self.y[i + 1] - self.y[i])
-    }
-
-    /// The smallest value at a breakpoint.
-    pub fn min_value(&self) -> f64 {
-        self.y.iter().copied().fold(f64::INFINITY, f64::min)
+        Location::on(&self.x, x).of(&self.y)
     }
 }
 
 impl Table2d {
     pub fn eval(&self, x: f64, y: f64) -> f64 {
-        let (i, wx) = locate(&self.x, x);
-        let (j, wy) = locate(&self.y, y);
-        let along_y = |row: &[f64]| row[j] + wy * (row[j + 1] - row[j]);
-        let (low, high) = (along_y(&self.z[i]), along_y(&self.z[i + 1]));
-        low + wx * (high - low)
+        let (row, column) = (Location::on(&self.x, x), Location::on(&self.y, y));
+        let (low, high) = (column.of(&self.z[row.interval]), column.of(&self.z[row.interval + 1]));
+        low + row.weight * (high - low)
     }
 }
 
