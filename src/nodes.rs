@@ -21,6 +21,29 @@ pub fn interval(nodes: &[f64], v: f64) -> usize {
     at_or_below(nodes, v).saturating_sub(1).min(nodes.len() - 2)
 }
 
+/// The spacing of `nodes` (two or more) if they are equally spaced to 1e-9 of it, as measured tables
+/// often are: [`uniform_interval`] then finds an interval by one division.
+pub fn uniform_step(nodes: &[f64]) -> Option<f64> {
+    let step = (nodes[nodes.len() - 1] - nodes[0]) / (nodes.len() - 1) as f64;
+    let uniform =
+        nodes.iter().enumerate().all(|(i, &v)| (v - (nodes[0] + i as f64 * step)).abs() <= 1e-9 * step);
+    uniform.then_some(step)
+}
+
+/// [`interval`] on nodes equally spaced by `step` ([`uniform_step`]): one division, then one node
+/// either way where the division rounded across a node.
+pub fn uniform_interval(nodes: &[f64], step: f64, v: f64) -> usize {
+    let last = nodes.len() - 2;
+    let i = (((v - nodes[0]) / step) as usize).min(last);
+    if i < last && nodes[i + 1] <= v {
+        i + 1
+    } else if i > 0 && v < nodes[i] {
+        i - 1
+    } else {
+        i
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -41,6 +64,22 @@ mod tests {
                     "{len} nodes, {v:e}"
                 );
             }
+        }
+    }
+
+    /// On equally spaced nodes the division finds the interval the search finds: at the nodes, one
+    /// ulp either side of them, between them, beyond both ends and for NaN.
+    #[test]
+    fn division_finds_the_searched_interval_on_equal_spacing() {
+        let nodes: Vec<f64> = (0..=40).map(|k| -1.0 + 0.05 * k as f64).collect();
+        let step = uniform_step(&nodes).expect("equally spaced");
+        assert!(uniform_step(&[0.0, 0.1, 0.3]).is_none());
+        let mut probes: Vec<f64> = nodes.iter().flat_map(|&s| [s.next_down(), s, s.next_up()]).collect();
+        probes.extend((0..2200).map(|k| -1.1 + 1e-3 * k as f64 + 3.7e-4));
+        probes.push(f64::NAN);
+        for v in probes {
+            let searched = nodes.partition_point(|&node| node <= v).saturating_sub(1).min(nodes.len() - 2);
+            assert_eq!(uniform_interval(&nodes, step, v), searched, "{v:e}");
         }
     }
 }

@@ -512,15 +512,18 @@ impl<M: Model> Instance<M> {
         let (info, data) = (&*self.info, &mut self.data);
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             let index = vr as usize;
-            let read = match info.real_slots.get(index) {
-                Some(RealSlot::Inline(offset)) => inline_real(data, *offset),
-                Some(RealSlot::Derivative | RealSlot::Accessor) => match &info.access[index] {
-                    Access::Real(field) => *field(data),
-                    _ => return Self::check_type(lookup(info, vr)?.1, vr, "Real"),
-                },
-                Some(RealSlot::NotReal) | None => return Self::check_type(lookup(info, vr)?.1, vr, "Real"),
+            let read = match (info.real_slots.get(index), info.access.get(index)) {
+                (Some(RealSlot::Inline(offset)), _) => Some(inline_real(data, *offset)),
+                (Some(RealSlot::Derivative | RealSlot::Accessor), Some(Access::Real(field))) => {
+                    Some(*field(data))
+                }
+                _ => None,
             };
-            *value = if read.is_finite() { read } else { finite(lookup(info, vr)?.1, read, data.time)? };
+            *value = match read {
+                Some(read) if read.is_finite() => read,
+                Some(read) => finite(lookup(info, vr)?.1, read, data.time)?,
+                None => return Self::check_type(lookup(info, vr)?.1, vr, "Real"),
+            };
         }
         Ok(())
     }

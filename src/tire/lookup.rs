@@ -39,8 +39,7 @@ pub struct SlipCurves {
     pub values: Vec<Vec<f64>>,
     /// The slip nodes where the curve at some load node changes slope (found once, by `new`).
     kinks: Vec<f64>,
-    /// The node spacing if the nodes are equally spaced (to 1e-9 of it): the interval of a slip is
-    /// then found by one division instead of a search.
+    /// The node spacing if the nodes are equally spaced ([`nodes::uniform_step`]).
     uniform_step: Option<f64>,
 }
 
@@ -89,28 +88,15 @@ impl SlipCurves {
     /// The curves through `values[i][j]` at `slips[i]` (strictly increasing, two or more).
     pub fn new(slips: Vec<f64>, values: Vec<Vec<f64>>) -> Self {
         let kinks = kinks(&slips, &values);
-        let step = (slips[slips.len() - 1] - slips[0]) / (slips.len() - 1) as f64;
-        let uniform =
-            slips.iter().enumerate().all(|(i, &s)| (s - (slips[0] + i as f64 * step)).abs() <= 1e-9 * step);
-        SlipCurves { slips, values, kinks, uniform_step: uniform.then_some(step) }
+        let uniform_step = nodes::uniform_step(&slips);
+        SlipCurves { slips, values, kinks, uniform_step }
     }
 
-    /// Index i of the interval [slips[i], slips[i+1]] that holds `slip` (inside the axis): the last
-    /// node at or below it, as [`interval`] finds it.
+    /// Index i of the interval [slips[i], slips[i+1]] that holds `slip`.
     fn slip_interval(&self, slip: f64) -> usize {
-        let slips = &self.slips;
-        let Some(step) = self.uniform_step else {
-            return interval(slips, slip);
-        };
-        let last = slips.len() - 2;
-        let i = (((slip - slips[0]) / step) as usize).min(last);
-        // The division may round across a node: one node either way.
-        if i < last && slips[i + 1] <= slip {
-            i + 1
-        } else if i > 0 && slip < slips[i] {
-            i - 1
-        } else {
-            i
+        match self.uniform_step {
+            Some(step) => nodes::uniform_interval(&self.slips, step, slip),
+            None => interval(&self.slips, slip),
         }
     }
 
@@ -375,20 +361,13 @@ mod tests {
         assert_eq!(wet.longitudinal, 0.5 * 190.0, "similarity: slip 0.05/0.5 = 0.1 on the μ_ref curve");
     }
 
-    /// On equally spaced nodes the interval comes from one division; it is the interval the search
-    /// finds, at the nodes themselves, one ulp either side of them and between them.
+    /// The mu-slip table's 41 equally spaced nodes take the one-division path (`nodes` tests it).
     #[test]
-    fn uniform_nodes_find_the_searched_interval() {
+    fn equally_spaced_slips_are_found_by_division() {
         let slips: Vec<f64> = (0..=40).map(|k| -1.0 + 0.05 * k as f64).collect();
         let curves = SlipCurves::new(slips.clone(), slips.iter().map(|&s| vec![s, 2.0 * s]).collect());
         assert!(curves.uniform_step.is_some());
-        let uneven = SlipCurves::new(vec![0.0, 0.1, 0.3], vec![vec![0.0]; 3]);
-        assert!(uneven.uniform_step.is_none());
-        let mut probes: Vec<f64> = slips.iter().flat_map(|&s| [s.next_down(), s, s.next_up()]).collect();
-        probes.extend((0..2000).map(|k| -1.0 + 1e-3 * k as f64 + 3.7e-4));
-        for s in probes.into_iter().map(|s| s.clamp(-1.0, 1.0)) {
-            assert_eq!(curves.slip_interval(s), interval(&slips, s), "slip {s:e}");
-        }
+        assert!(SlipCurves::new(vec![0.0, 0.1, 0.3], vec![vec![0.0]; 3]).uniform_step.is_none());
     }
 
     /// Every problem is named with file and line.
