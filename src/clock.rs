@@ -15,17 +15,15 @@ pub fn resolution(t: f64) -> f64 {
 }
 
 /// Whether `a` and `b` are the same instant (or the same point on a distance axis, same rule).
+/// An infinite time ("no breakpoint") is no instant: the tolerance stays finite, so no finite time
+/// is the same instant as it. NaN is the same instant as nothing.
 pub fn same_instant(a: f64, b: f64) -> bool {
-    (a - b).abs() <= resolution(a.abs().max(b.abs()))
-}
-
-/// `value` replaced by `instant` when they are the same instant.
-pub fn snap(value: f64, instant: f64) -> f64 {
-    if same_instant(value, instant) {
-        instant
-    } else {
-        value
-    }
+    let (a_size, b_size) = (a.abs(), b.abs());
+    // Comparisons rather than f64::max: NaN needs no care here (it fails the test below anyway),
+    // and this is on the path of every substep.
+    let larger = if a_size > b_size { a_size } else { b_size };
+    let scale = if larger > 1.0 { larger.min(f64::MAX) } else { 1.0 };
+    (a - b).abs() <= RELATIVE_RESOLUTION * scale
 }
 
 /// A clock ticking at `origin + k period`, k an integer: tick times are computed from the count,
@@ -75,9 +73,17 @@ mod tests {
         let accumulated = (0..4000).fold(0.0, |t: f64, _| t + 0.01);
         assert_ne!(accumulated, 40.0);
         assert!(same_instant(accumulated, 40.0));
-        assert_eq!(snap(accumulated, 40.0), 40.0);
         assert!(!same_instant(40.0 + 1e-9, 40.0));
-        assert_eq!(snap(0.7 + 1e-9, 0.7), 0.7 + 1e-9);
+    }
+
+    /// "No breakpoint" is f64::INFINITY: it must not be the same instant as any time.
+    #[test]
+    fn infinity_and_nan_are_no_instant() {
+        for t in [0.0, 1.0, 1e300, f64::MAX, f64::INFINITY] {
+            assert!(!same_instant(t, f64::INFINITY) && !same_instant(f64::INFINITY, t), "{t}");
+            assert!(!same_instant(t, f64::NAN) && !same_instant(f64::NAN, t), "{t}");
+        }
+        assert!(same_instant(f64::MAX, f64::MAX) && same_instant(-1e300, -1e300 * (1.0 + 1e-13)));
     }
 
     #[test]

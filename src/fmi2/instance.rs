@@ -177,6 +177,13 @@ impl BreakpointMemo {
     }
 }
 
+/// `Instance::snap` gave `instant` for `time`; `instant` is its own snap.
+#[derive(Debug, Clone, Copy)]
+struct SnapMemo {
+    time: f64,
+    instant: f64,
+}
+
 /// The result of a step that did not fail: fmi2OK or fmi2Discard (stop time reached).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StepResult {
@@ -232,6 +239,9 @@ pub struct Instance<M: Model> {
     outputs_valid: bool,
     /// The model's last answer to next_breakpoint, reused until the model data changes.
     breakpoints: Cell<Option<BreakpointMemo>>,
+    /// The last answer of `snap`, reused until the model data changes: fmi2DoStep snaps the end of
+    /// the step, and the outputs read after it are evaluated at that same instant.
+    snapped: Cell<Option<SnapMemo>>,
     /// `data.dx` holds the derivatives at the current state.
     derivatives_valid: bool,
     pub(super) rk4: Rk4,
@@ -279,6 +289,7 @@ impl<M: Model> Instance<M> {
             data,
             outputs_valid: false,
             breakpoints: Cell::new(None),
+            snapped: Cell::new(None),
             derivatives_valid: false,
             rk4: Rk4::new(M::STATES),
             dopri5: Dopri5::new(M::STATES),
@@ -299,6 +310,7 @@ impl<M: Model> Instance<M> {
     pub(super) fn data_changed(&mut self) {
         self.states_changed();
         self.breakpoints.set(None);
+        self.snapped.set(None);
     }
 
     /// Only the time or the continuous states changed: the outputs are stale, the breakpoints are
@@ -499,33 +511,58 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Fast path of fmi2GetReal: no Value boxing, inline fields read at their offset.
+    /// Fast path of fmi2GetReal: no Value boxing, inline fields read at their offset. The
+    /// derivatives are computed only if one is asked for: the first pass stops at the first `der(x)`
+    /// while they are stale, and after computing them a second pass reads everything.
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Outcome {
         self.require(READABLE)?;
         self.refresh()?;
-        let slot = |vr: u32| self.info.real_slots.get(vr as usize).copied();
-        if vrs.iter().any(|&vr| slot(vr) == Some(RealSlot::Derivative)) {
-            self.refresh_derivatives()?;
+        if let Some(outcome) = self.read_reals(vrs, values) {
+            return outcome;
         }
+        self.refresh_derivatives()?;
+        // With the derivatives fresh, the pass runs to its end.
+        self.read_reals(vrs, values).unwrap_or(Ok(()))
+    }
+
+    /// One pass of fmi2GetReal over `vrs`; None if it met a derivative while they are stale.
+    fn read_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Option<Outcome> {
+        let derivatives_fresh = self.derivatives_valid;
         // The table is read while the snapshot is: two fields, borrowed apart (no Arc clone per call).
         // The variable's spec is looked up only to explain a refusal.
         let (info, data) = (&*self.info, &mut self.data);
+        let accessor = |index: usize, data: &mut Snapshot<M>| match info.access.get(index) {
+            Some(Access::Real(field)) => Some(*field(data)),
+            _ => None,
+        };
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             let index = vr as usize;
-            let read = match (info.real_slots.get(index), info.access.get(index)) {
-                (Some(RealSlot::Inline(offset)), _) => Some(inline_real(data, *offset)),
-                (Some(RealSlot::Derivative | RealSlot::Accessor), Some(Access::Real(field))) => {
-                    Some(*field(data))
+            let slot = info.real_slots.get(index);
+            // The common case first, as one compare rather than a jump table.
+            let read = if let Some(&RealSlot::Inline(offset)) = slot {
+                Some(inline_real(data, offset))
+            } else {
+                match slot {
+                    Some(RealSlot::Derivative) if !derivatives_fresh => return None,
+                    Some(RealSlot::Derivative | RealSlot::Accessor) => accessor(index, data),
+                    _ => None,
                 }
-                _ => None,
             };
-            *value = match read {
-                Some(read) if read.is_finite() => read,
-                Some(read) => finite(lookup(info, vr)?.1, read, data.time)?,
-                None => return Self::check_type(lookup(info, vr)?.1, vr, "Real"),
-            };
+            match read {
+                Some(read) if read.is_finite() => *value = read,
+                _ => return Some(Self::real_refusal(info, vr, read, data.time)),
+            }
         }
-        Ok(())
+        Some(Ok(()))
+    }
+
+    /// Why fmi2GetReal cannot return variable `vr`, whose value is `read` if it is a Real.
+    fn real_refusal(info: &ModelInfo<M>, vr: u32, read: Option<f64>, t: f64) -> Outcome {
+        let (_, spec) = lookup(info, vr)?;
+        match read {
+            Some(read) => finite(spec, read, t).map(drop),
+            None => Self::check_type(spec, vr, "Real"),
+        }
     }
 
     /// Why this variable may not be set now, if it may not.
@@ -669,16 +706,34 @@ impl<M: Model> Instance<M> {
         Clock { origin: 0.0, period: self.data.solver_max_step }
     }
 
-    /// `t` replaced by the model breakpoint or substep tick it is the same instant as, if any.
+    /// `t` replaced by the model breakpoint or substep tick it is the same instant as, if any: a
+    /// breakpoint before a tick, and a tick that is the same instant as a breakpoint by that
+    /// breakpoint. So the instant found is its own snap, and one answer serves both.
     pub(super) fn snap(&self, t: f64) -> f64 {
-        if let Some(b) = self.breakpoint_at(t) {
+        if let Some(memo) = self.snapped.get().filter(|memo| t == memo.time || t == memo.instant) {
+            return memo.instant;
+        }
+        let instant = self.snap_afresh(t);
+        self.snapped.set(Some(SnapMemo { time: t, instant }));
+        instant
+    }
+
+    fn snap_afresh(&self, t: f64) -> f64 {
+        // The one breakpoint that can be the same instant as `t` or as a tick that is.
+        let breakpoint = self.breakpoint_near(t);
+        let is_breakpoint = |instant: f64| breakpoint.filter(|&b| clock::same_instant(b, instant));
+        if let Some(b) = is_breakpoint(t) {
             return b;
         }
         if M::STATES == 0 {
             return t;
         }
         let clock = self.substep_clock();
-        clock::snap(t, clock.tick(clock.count(t)))
+        let tick = clock.tick(clock.count(t));
+        if !clock::same_instant(t, tick) {
+            return t;
+        }
+        is_breakpoint(tick).unwrap_or(tick)
     }
 
     /// Whether `t` is a model breakpoint.
@@ -688,8 +743,12 @@ impl<M: Model> Instance<M> {
 
     /// The model breakpoint that is the same instant as `t`, if any.
     fn breakpoint_at(&self, t: f64) -> Option<f64> {
-        let below = t - 2.0 * clock::resolution(t);
-        self.model_breakpoint(below).filter(|&b| clock::same_instant(b, t))
+        self.breakpoint_near(t).filter(|&b| clock::same_instant(b, t))
+    }
+
+    /// The first model breakpoint from two resolutions before `t` on.
+    fn breakpoint_near(&self, t: f64) -> Option<f64> {
+        self.model_breakpoint(t - 2.0 * clock::resolution(t))
     }
 
     /// Refuses a step whose substeps could not be counted or would take longer than the documented bound.
