@@ -141,20 +141,41 @@ impl Tables {
             .map_or(f64::NEG_INFINITY, |t| t.eval(throttle))
     }
 
-    /// The shift the schedule asks for in `gear` at `speed` [m/s] and `throttle` [1]: +1, −1 or 0.
-    pub fn shift_request(&self, gear: usize, speed: f64, throttle: f64) -> i32 {
-        if speed >= self.upshift_speed(gear, throttle) {
+    /// The shift speeds of `gear` at `throttle` [1].
+    pub fn shift_speeds(&self, gear: usize, throttle: f64) -> ShiftSpeeds {
+        ShiftSpeeds { up: self.upshift_speed(gear, throttle), down: self.downshift_speed(gear, throttle) }
+    }
+
+    /// The gear the schedule selects for a car already rolling at `speed` (counting up from first).
+    pub fn starting_gear(&self, speed: f64, throttle: f64) -> usize {
+        (1..GEARS).find(|&g| speed <= self.upshift_speed(g, throttle)).unwrap_or(GEARS)
+    }
+}
+
+/// The vehicle speeds [m/s] at which the engaged gear shifts at one throttle: up at `up` and above
+/// (infinite in top gear), down at `down` and below (minus infinity in first gear).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShiftSpeeds {
+    pub up: f64,
+    pub down: f64,
+}
+
+impl ShiftSpeeds {
+    /// The shift the schedule asks for at `speed` [m/s]: +1, −1 or 0.
+    pub fn request(self, speed: f64) -> i32 {
+        if speed >= self.up {
             1
-        } else if speed <= self.downshift_speed(gear, throttle) {
+        } else if speed <= self.down {
             -1
         } else {
             0
         }
     }
 
-    /// The gear the schedule selects for a car already rolling at `speed` (counting up from first).
-    pub fn starting_gear(&self, speed: f64, throttle: f64) -> usize {
-        (1..GEARS).find(|&g| speed <= self.upshift_speed(g, throttle)).unwrap_or(GEARS)
+    /// How far `speed` [m/s] is inside the band between the shift speeds: the distance to the nearer
+    /// one, negative while a shift is asked for.
+    pub fn margin(self, speed: f64) -> f64 {
+        (self.up - speed).min(speed - self.down)
     }
 }
 

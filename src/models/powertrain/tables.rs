@@ -80,7 +80,17 @@ impl Table1d {
 
 impl Table2d {
     pub fn eval(&self, x: f64, y: f64) -> f64 {
-        let (row, column) = (Location::on(&self.x, x), Location::on(&self.y, y));
+        self.eval_in_row(self.row(x), y)
+    }
+
+    /// Where `x` lies on the row axis: located once for many [`Self::eval_in_row`] while x is held.
+    pub fn row(&self, x: f64) -> Location {
+        Location::on(&self.x, x)
+    }
+
+    /// The value at the row location `row` (of this table's row axis) and column value `y`.
+    pub fn eval_in_row(&self, row: Location, y: f64) -> f64 {
+        let column = Location::on(&self.y, y);
         let (low, high) = (column.of(&self.z[row.interval]), column.of(&self.z[row.interval + 1]));
         low + row.weight * (high - low)
     }

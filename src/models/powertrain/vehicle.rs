@@ -10,12 +10,12 @@
 //!
 //! with s(v) = tanh(4 v / v_thr) the smooth sign that also shapes the rolling resistance.
 
-use super::driveline::{ShiftState, Tables, GEARS, TABLE_FILES};
+use super::driveline::{ShiftSpeeds, ShiftState, Tables, GEARS, TABLE_FILES};
+use super::tables::Location;
 use crate::model::{Experiment, Lens, Model, Reads, StateVariable, Variable};
-use crate::models::held::HeldSinCos;
+use crate::models::held::Held;
 use crate::models::limits;
 use crate::models::ranges::{Limits, Within, INERTIA, LENGTH, MASS, MAX_SPEED};
-use crate::tire::RollingResistance;
 use crate::units::STANDARD_GRAVITY;
 use crate::units::{FOOT, MILE_PER_HOUR, POUND_FORCE, POUND_FORCE_FOOT, RPM};
 use std::path::Path;
@@ -93,7 +93,8 @@ pub struct Powertrain {
     /// Table files that replace the shipped ones ("" = shipped), in the order of TABLE_FILES.
     table_files: [String; 4],
     tables: Arc<Tables>,
-    rolling_resistance: RollingResistance,
+    /// −½ ρ c_d A [kg/m]: the aerodynamic drag is this times v|v|.
+    drag_factor: f64,
     /// The gearbox's discrete state (table locals, so FMU state save/restore captures it).
     shift: ShiftState,
     /// The engine speed held at a limit (discrete state): 1 at max_engine_speed, -1 at
@@ -103,14 +104,34 @@ pub struct Powertrain {
     throttle: f64,
     brake: f64,
     road_grade: f64,
-    road_grade_trig: HeldSinCos,
+    // Memos (compared bit for bit) of values that change only with held inputs, the gear or the
+    // state; `update_parameters` empties them, as they also depend on parameters and tables.
+    /// Rolling resistance and grade force, held with the road grade.
+    road_loads: Held<1, RoadLoads>,
+    /// The engine map's throttle row, held with the throttle.
+    engine_torque_row: Held<1, Location>,
+    /// The engaged gear's shift speeds at the throttle, keyed by (gear, throttle).
+    shift_speeds: Held<2, ShiftSpeeds>,
+    /// The last operating point, keyed by (engine speed, vehicle speed, throttle, brake, road grade,
+    /// gear): the end state of a step is evaluated by the discrete update, the outputs and the next
+    /// step's first RK4 stage, once for all three.
+    operating_point: Held<6, Outputs>,
     /// Built-in throttle step added to the throttle input from test_throttle_start on.
     test_throttle: f64,
     test_throttle_start: f64,
     out: Outputs,
 }
 
-#[derive(Debug, Clone, Default)]
+/// The road loads that depend only on the road grade and parameters [N].
+#[derive(Debug, Clone, Copy)]
+struct RoadLoads {
+    /// Rolling resistance −f_r m g cos(grade) before the smooth sign of the speed.
+    rolling: f64,
+    /// Grade force −m g sin(grade).
+    grade: f64,
+}
+
+#[derive(Debug, Clone, Copy, Default)]
 struct Outputs {
     throttle: f64,
     engine_speed: f64,
@@ -149,26 +170,54 @@ impl Powertrain {
         self.gear_ratios[gear - 1] * self.final_drive_ratio * speed / self.wheel_radius
     }
 
-    /// Every torque, force and acceleration in state `x` with the pedals at `pedals`.
+    /// Rolling resistance (before the smooth sign) and grade force [N] at the road grade input.
+    fn road_loads(&self) -> RoadLoads {
+        self.road_loads.of([self.road_grade], |[angle]| {
+            let (sin, cos) = angle.sin_cos();
+            let weight = self.vehicle_mass * STANDARD_GRAVITY;
+            RoadLoads {
+                rolling: -self.rolling_resistance_coefficient * (weight * cos),
+                grade: -self.vehicle_mass * STANDARD_GRAVITY * sin,
+            }
+        })
+    }
+
+    /// The engaged gear's shift speeds [m/s] at `throttle` [1].
+    fn shift_speeds(&self, throttle: f64) -> ShiftSpeeds {
+        let gear = self.shift.gear();
+        self.shift_speeds
+            .of([gear as f64, throttle], |[_, throttle]| self.tables.shift_speeds(gear, throttle))
+    }
+
+    /// Every torque, force and acceleration in state `x` with the pedals at `pedals`, evaluated
+    /// once per state and pedals.
     fn operating_point(&self, x: &[f64], pedals: Pedals) -> Outputs {
         let (engine_speed, speed) = (x[ENGINE_SPEED], x[VEHICLE_SPEED]);
+        let key =
+            [engine_speed, speed, pedals.throttle, pedals.brake, self.road_grade, self.shift.gear as f64];
+        let at = self.operating_point.of(key, |_| self.evaluate_operating_point(engine_speed, speed, pedals));
+        Outputs { distance: x[DISTANCE], ..at }
+    }
+
+    /// [`Self::operating_point`] computed afresh (without the distance, which no force depends on).
+    fn evaluate_operating_point(&self, engine_speed: f64, speed: f64, pedals: Pedals) -> Outputs {
         let gear = self.shift.gear();
         let throttle = pedals.throttle;
         let speed_ratio = self.turbine_speed(gear, speed) / engine_speed;
         let converter = self.tables.converter(engine_speed, speed_ratio);
         let output_shaft_torque = self.gear_ratios[gear - 1] * converter.turbine;
         let drive_torque = self.final_drive_ratio * output_shaft_torque;
-        let brake_torque =
-            pedals.brake * self.max_brake_torque * (4.0 * speed / self.low_speed_threshold).tanh();
-        let m = self.vehicle_mass;
-        let (sin, cos) = self.road_grade_trig.sin_cos(self.road_grade);
-        let rolling = self.rolling_resistance.force(m * STANDARD_GRAVITY * cos, speed);
-        let aero = -0.5 * self.air_density * self.drag_coefficient * self.frontal_area * speed * speed.abs();
-        let grade = -m * STANDARD_GRAVITY * sin;
+        // The smooth sign of the speed, shared by the brake and the rolling resistance.
+        let direction = (4.0 * speed / self.low_speed_threshold).tanh();
+        let brake_torque = pedals.brake * self.max_brake_torque * direction;
+        let loads = self.road_loads();
+        let aero = self.drag_factor * speed * speed.abs();
+        let engine_map = &self.tables.engine_torque;
+        let throttle_row = self.engine_torque_row.of([throttle], |[throttle]| engine_map.row(throttle));
         Outputs {
             throttle,
             engine_speed,
-            engine_torque: self.tables.engine_torque(throttle, engine_speed),
+            engine_torque: engine_map.eval_in_row(throttle_row, engine_speed),
             impeller_torque: converter.impeller,
             turbine_torque: converter.turbine,
             output_shaft_torque,
@@ -177,11 +226,11 @@ impl Powertrain {
             speed_ratio,
             vehicle_speed: speed,
             longitudinal_acceleration: ((drive_torque - brake_torque) / self.wheel_radius
-                + rolling
+                + loads.rolling * direction
                 + aero
-                + grade)
-                / m,
-            distance: x[DISTANCE],
+                + loads.grade)
+                / self.vehicle_mass,
+            distance: 0.0,
         }
     }
 
@@ -228,9 +277,7 @@ impl Powertrain {
         };
         let (min, max) = (self.min_engine_speed, self.max_engine_speed);
         z[0] = limits::limit_indicator(self.engine_limit, x[ENGINE_SPEED], min, max, rate);
-        let (gear, speed) = (self.shift.gear(), x[VEHICLE_SPEED]);
-        z[1] = (self.tables.upshift_speed(gear, pedals.throttle) - speed)
-            .min(speed - self.tables.downshift_speed(gear, pedals.throttle));
+        z[1] = self.shift_speeds(pedals.throttle).margin(x[VEHICLE_SPEED]);
     }
 
     fn out(&mut self) -> &mut Outputs {
@@ -254,7 +301,7 @@ impl Powertrain {
     /// indicator): the engine-speed limits and the shift logic at the throttle of `pedals`.
     pub fn shift(&mut self, t: f64, x: &mut [f64], pedals: Pedals) {
         self.hold_engine_speed(x, pedals);
-        let request = self.tables.shift_request(self.shift.gear(), x[VEHICLE_SPEED], pedals.throttle);
+        let request = self.shift_speeds(pedals.throttle).request(x[VEHICLE_SPEED]);
         self.shift.update(t, request, self.shift_delay);
     }
 
@@ -490,11 +537,13 @@ Built-in test: test_throttle (60 %) is added to the throttle input from test_thr
         Ok(())
     }
 
+    /// The drag factor, and the memos emptied: their values depend on parameters and tables.
     fn update_parameters(&mut self) {
-        self.rolling_resistance = RollingResistance {
-            threshold_speed: self.low_speed_threshold,
-            ..RollingResistance::constant(self.rolling_resistance_coefficient)
-        };
+        self.drag_factor = -0.5 * self.air_density * self.drag_coefficient * self.frontal_area;
+        self.road_loads = Held::default();
+        self.engine_torque_row = Held::default();
+        self.shift_speeds = Held::default();
+        self.operating_point = Held::default();
     }
 
     fn initialize(&mut self, x: &mut [f64]) {
