@@ -517,43 +517,44 @@ impl<M: Model> Instance<M> {
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Outcome {
         self.require(READABLE)?;
         self.refresh()?;
-        if let Some(outcome) = self.read_reals(vrs, values) {
+        if let Some(outcome) =
+            Self::read_reals(&self.info, &mut self.data, self.derivatives_valid, vrs, values)
+        {
             return outcome;
         }
         self.refresh_derivatives()?;
         // With the derivatives fresh, the pass runs to its end.
-        self.read_reals(vrs, values).unwrap_or(Ok(()))
+        Self::read_reals(&self.info, &mut self.data, true, vrs, values).unwrap_or(Ok(()))
     }
 
     /// One pass of fmi2GetReal over `vrs`; None if it met a derivative while they are stale.
-    fn read_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Option<Outcome> {
-        let derivatives_fresh = self.derivatives_valid;
-        // The table is read while the snapshot is: two fields, borrowed apart (no Arc clone per call).
-        // The variable's spec is looked up only to explain a refusal.
-        let (info, data) = (&*self.info, &mut self.data);
-        let accessor = |index: usize, data: &mut Snapshot<M>| match info.access.get(index) {
-            Some(Access::Real(field)) => Some(*field(data)),
-            _ => None,
-        };
+    /// Values are gathered first and checked for finiteness after, in a loop without branches.
+    /// The table and the snapshot come as two arguments, so the compiler knows they do not alias.
+    fn read_reals(
+        info: &ModelInfo<M>,
+        data: &mut Snapshot<M>,
+        derivatives_fresh: bool,
+        vrs: &[u32],
+        values: &mut [f64],
+    ) -> Option<Outcome> {
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             let index = vr as usize;
-            let slot = info.real_slots.get(index);
-            // The common case first, as one compare rather than a jump table.
-            let read = if let Some(&RealSlot::Inline(offset)) = slot {
-                Some(inline_real(data, offset))
-            } else {
-                match slot {
-                    Some(RealSlot::Derivative) if !derivatives_fresh => return None,
-                    Some(RealSlot::Derivative | RealSlot::Accessor) => accessor(index, data),
-                    _ => None,
-                }
+            *value = match info.real_slots.get(index) {
+                Some(&RealSlot::Inline(offset)) => inline_real(data, offset),
+                Some(RealSlot::Derivative) if !derivatives_fresh => return None,
+                Some(RealSlot::Derivative | RealSlot::Accessor) => match info.access.get(index) {
+                    Some(Access::Real(field)) => *field(data),
+                    _ => return Some(Self::real_refusal(info, vr, None, data.time)),
+                },
+                _ => return Some(Self::real_refusal(info, vr, None, data.time)),
             };
-            match read {
-                Some(read) if read.is_finite() => *value = read,
-                _ => return Some(Self::real_refusal(info, vr, read, data.time)),
-            }
         }
-        Some(Ok(()))
+        let read = &values[..vrs.len().min(values.len())];
+        if read.iter().fold(true, |all, value| all & value.is_finite()) {
+            return Some(Ok(()));
+        }
+        let first_not_finite = vrs.iter().zip(read).find(|(_, value)| !value.is_finite());
+        first_not_finite.map(|(&vr, &value)| Self::real_refusal(info, vr, Some(value), data.time))
     }
 
     /// Why fmi2GetReal cannot return variable `vr`, whose value is `read` if it is a Real.
