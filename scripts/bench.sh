@@ -7,6 +7,8 @@
 #   - the peer: a PythonFMU quarter car with QuarterCar2Dof's equations and RK4 substeps
 #     (scripts/bench/quarter_car_peer.py, built with `pythonfmu build`),
 # and prints each FMU as a multiple of the floor and QuarterCar2Dof's speed-up over the peer.
+# Where valgrind is installed it adds the instructions per step inside fmi2DoStep and fmi2GetReal
+# (callgrind), which other processes on the machine cannot disturb.
 # Usage: scripts/bench.sh [--only NAME[,NAME]] [--steps N] [--repeats N]   (see `vdfmu bench`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,6 +19,8 @@ cargo build --release --bin vdfmu --locked
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+counting=()
+if command -v valgrind >/dev/null; then counting=(--instructions); fi
 
 # The floor: noop_fmu.c as NoOp.fmu.
 if command -v cc >/dev/null; then compile=(cc); else compile=("$PYTHON" -m ziglang cc); fi
@@ -37,9 +41,9 @@ cp scripts/bench/noop_modelDescription.xml "$work/noop/modelDescription.xml"
 libpython="$("$PYTHON" -c 'import sysconfig, os; print(os.path.join(sysconfig.get_config_var("LIBDIR") or "", sysconfig.get_config_var("LDLIBRARY") or ""))')"
 if [ -f "$libpython" ]; then
   PYTHONHOME="$("$PYTHON" -c 'import sys; print(sys.base_prefix)')" LD_PRELOAD="$libpython" \
-    target/release/vdfmu bench --dist dist --floor "$work/NoOp.fmu" --peer "$work/QuarterCarPeer.fmu" "$@"
+    target/release/vdfmu bench --dist dist --floor "$work/NoOp.fmu" --peer "$work/QuarterCarPeer.fmu" ${counting[@]+"${counting[@]}"} "$@"
 else
   echo "bench.sh: this Python has no shared libpython ($libpython), so the Rust host cannot load the PythonFMU peer"
-  target/release/vdfmu bench --dist dist --floor "$work/NoOp.fmu" "$@"
+  target/release/vdfmu bench --dist dist --floor "$work/NoOp.fmu" ${counting[@]+"${counting[@]}"} "$@"
   "$PYTHON" scripts/bench/peer_fmpy.py dist/QuarterCar2Dof.fmu "$work/QuarterCarPeer.fmu"
 fi

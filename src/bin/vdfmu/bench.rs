@@ -3,9 +3,12 @@
 //! outputs; the real-time factor; issue 12's target and whether it is met. With `--floor` (a C
 //! FMU that does nothing) and `--peer` (a PythonFMU quarter car) it also prints each FMU's cost as
 //! a multiple of the floor's and how much faster QuarterCar2Dof is than the peer, and checks that
-//! the peer computes the same body acceleration. Timings are printed, never asserted.
+//! the peer computes the same body acceleration. With `--instructions` it also counts, under
+//! valgrind's callgrind, the instructions per step inside fmi2DoStep and fmi2GetReal: a figure that
+//! other processes on the machine cannot disturb. Timings are printed, never asserted.
 
 use std::path::{Path, PathBuf};
+use std::process::Command;
 use std::time::Duration;
 use vdfmu::host::Fmu;
 use vdfmu::models::registry;
@@ -118,6 +121,8 @@ fn cpu_seconds() -> f64 {
 struct Timing {
     with_outputs: f64,
     without_outputs: f64,
+    /// Instructions per step inside fmi2DoStep and fmi2GetReal, outputs read (with `--instructions`).
+    instructions: Option<f64>,
     /// Steps of one repetition.
     steps: usize,
     outputs: usize,
@@ -171,7 +176,41 @@ fn measure(fmu: &Fmu, max_steps: Option<usize>, repeats: usize) -> Result<Timing
         with_outputs = with_outputs.min(timed_steps(fmu, steps, true)?);
         without_outputs = without_outputs.min(timed_steps(fmu, steps, false)?);
     }
-    Ok(Timing { with_outputs, without_outputs, steps, outputs: fmu.outputs().len() })
+    Ok(Timing { with_outputs, without_outputs, instructions: None, steps, outputs: fmu.outputs().len() })
+}
+
+/// Instructions per step, outputs read, inside fmi2DoStep and fmi2GetReal over one run of
+/// [`RUN_STEPS`] (or `max_steps`) from t = 0: this program run again under callgrind with
+/// `--count-steps`, collecting only inside those two functions.
+fn count_instructions(fmu: &Path, max_steps: Option<usize>) -> Result<f64, String> {
+    let steps = max_steps.map_or(RUN_STEPS, |max| max.min(RUN_STEPS));
+    let out = std::env::temp_dir().join(format!("vdfmu-callgrind-{}.out", std::process::id()));
+    let program = std::env::current_exe().map_err(|e| format!("this program's path: {e}"))?;
+    let status = Command::new("valgrind")
+        .args(["--tool=callgrind", "--toggle-collect=fmi2DoStep", "--toggle-collect=fmi2GetReal"])
+        .arg(format!("--callgrind-out-file={}", out.display()))
+        .arg(program)
+        .args(["bench", "--count-steps"])
+        .arg(fmu)
+        .args(["--steps", &steps.to_string()])
+        .output()
+        .map_err(|e| format!("valgrind (needed by --instructions) did not start: {e}"))?;
+    let text = std::fs::read_to_string(&out);
+    let _ = std::fs::remove_file(&out);
+    if !status.status.success() {
+        return Err(format!(
+            "callgrind run of {} failed: {}",
+            fmu.display(),
+            String::from_utf8_lossy(&status.stderr).lines().last().unwrap_or("")
+        ));
+    }
+    let text = text.map_err(|e| format!("callgrind wrote no profile: {e}"))?;
+    let total = text
+        .lines()
+        .find_map(|line| line.strip_prefix("summary:").or_else(|| line.strip_prefix("totals:")))
+        .and_then(|n| n.trim().parse::<f64>().ok())
+        .ok_or("callgrind's profile has no instruction total")?;
+    Ok(total / steps as f64)
 }
 
 /// The largest difference of `output` between two FMUs over `steps` steps from t = 0, and the
@@ -201,13 +240,14 @@ struct Row {
 
 fn print_row(row: &Row, floor: Option<&Timing>) {
     let t = &row.timing;
+    let instructions = t.instructions.map_or(String::new(), |n| format!(" {} |", thousands(n)));
     let (target, met) = match row.target {
         Some(target) => (target.text(), if t.with_outputs <= target.max_ns() { "yes" } else { "no" }),
         None => ("-".into(), "-"),
     };
     let ratio = floor.map_or("-".into(), |f| format!("{:.1}", t.with_outputs / f.with_outputs));
     println!(
-        "| {} | {} | {} | {:.0} | {:.0} | {} | {target} | {met} | {ratio} | {} |",
+        "| {} | {} | {} | {:.0} | {:.0} | {} | {target} | {met} | {ratio} | {} |{instructions}",
         row.name,
         row.states,
         t.outputs,
@@ -228,11 +268,22 @@ fn number(args: &[String], name: &str) -> Result<Option<usize>, String> {
         .transpose()
 }
 
-/// `vdfmu bench [--dist DIR] [--only NAME[,NAME]] [--steps N] [--repeats N] [--floor FMU] [--peer FMU]`
+/// `vdfmu bench [--dist DIR] [--only NAME[,NAME]] [--steps N] [--repeats N] [--floor FMU] [--peer FMU]
+/// [--instructions]`
 pub fn run_bench(args: &[String]) -> Result<(), String> {
-    let dist = PathBuf::from(option(args, "--dist").unwrap_or("dist"));
     let max_steps = number(args, "--steps")?;
     let repeats = number(args, "--repeats")?.unwrap_or(REPEATS).max(1);
+    if let Some(counted) = option(args, "--count-steps") {
+        // The run that count_instructions profiles.
+        let steps = max_steps.unwrap_or(RUN_STEPS);
+        return timed_steps(&Fmu::open(Path::new(counted))?, steps, true).map(drop);
+    }
+    let dist = PathBuf::from(option(args, "--dist").unwrap_or("dist"));
+    let count = args.iter().any(|a| a == "--instructions");
+    let timing = |fmu: &Fmu, path: &Path| -> Result<Timing, String> {
+        let instructions = count.then(|| count_instructions(path, max_steps)).transpose()?;
+        Ok(Timing { instructions, ..measure(fmu, max_steps, repeats)? })
+    };
     let only: Option<Vec<&str>> = option(args, "--only").map(|list| list.split(',').collect());
     let chosen = |entry: &vdfmu::models::Entry, name: &str| {
         name.eq_ignore_ascii_case((entry.build)().0.identifier) || name == entry.crate_name
@@ -252,29 +303,37 @@ pub fn run_bench(args: &[String]) -> Result<(), String> {
             (interface.identifier, interface.states)
         })
         .collect();
-    let floor = option(args, "--floor").map(|p| Fmu::open(Path::new(p))).transpose()?;
-    let peer = option(args, "--peer").map(|p| Fmu::open(Path::new(p))).transpose()?;
+    let open = |path: &str| Fmu::open(Path::new(path)).map(|fmu| (fmu, PathBuf::from(path)));
+    let floor = option(args, "--floor").map(open).transpose()?;
+    let peer = option(args, "--peer").map(open).transpose()?;
 
     println!(
         "CPU time per fmi2DoStep at h = {} ms, library loaded with dlopen; best of {repeats} repetitions \
          after a {} ms warm-up; each repetition runs the steps in the last column (about {} ms of CPU) \
-         in runs of {} s from t = 0\n",
+         in runs of {} s from t = 0{}\n",
         H * 1e3,
         WARM_UP.as_millis(),
         REPETITION.as_millis(),
-        RUN_STEPS as f64 * H
+        RUN_STEPS as f64 * H,
+        if count {
+            "; instructions per step: inside fmi2DoStep and fmi2GetReal (outputs read) over one such run \
+             under valgrind's callgrind"
+        } else {
+            ""
+        }
     );
     println!(
         "| FMU | states | Real outputs | ns per step, outputs read | ns per step, no outputs | real-time factor | \
-         target (outputs read) | met | × C floor | steps per repetition |"
+         target (outputs read) | met | × C floor | steps per repetition |{}",
+        if count { " instructions per step |" } else { "" }
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|{}", if count { "---|" } else { "" });
     let floor_timing = match &floor {
-        Some(fmu) => {
+        Some((fmu, path)) => {
             let row = Row {
                 name: format!("{} (C no-op floor)", fmu.identifier),
                 states: "0".into(),
-                timing: measure(fmu, max_steps, repeats)?,
+                timing: timing(fmu, path)?,
                 target: None,
             };
             print_row(&row, None);
@@ -284,21 +343,21 @@ pub fn run_bench(args: &[String]) -> Result<(), String> {
     };
     let mut ours = Vec::new();
     for (identifier, states) in selected {
-        let fmu = Fmu::open(&dist.join(format!("{identifier}.fmu")))?;
+        let path = dist.join(format!("{identifier}.fmu"));
         let row = Row {
             name: identifier.to_string(),
             states: states.to_string(),
-            timing: measure(&fmu, max_steps, repeats)?,
+            timing: timing(&Fmu::open(&path)?, &path)?,
             target: Some(target(identifier)),
         };
         print_row(&row, floor_timing.as_ref());
         ours.push(row);
     }
-    let Some(peer) = peer else { return Ok(()) };
+    let Some((peer, peer_path)) = peer else { return Ok(()) };
     let peer_row = Row {
         name: format!("{} (PythonFMU peer of {PEER_OF})", peer.identifier),
         states: "4".into(),
-        timing: measure(&peer, max_steps, repeats)?,
+        timing: timing(&peer, &peer_path)?,
         target: None,
     };
     print_row(&peer_row, floor_timing.as_ref());
