@@ -969,3 +969,114 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::types::fmi2CallbackFunctions;
+    use crate::model::{Experiment, StateVariable};
+
+    /// x' = x from x(0) = 1, and an output `scaled` = scale · x that a large scale overflows once x > 1.
+    #[derive(Debug, Clone, Default)]
+    struct Growth {
+        scale: f64,
+        scaled: f64,
+        /// Calls of discrete_update: the model has no breakpoints and no event indicators.
+        discrete_updates: i32,
+    }
+
+    impl Model for Growth {
+        const IDENTIFIER: &'static str = "Growth";
+        const DESCRIPTION: &'static str = "x' = x";
+        const DOCUMENTATION: &'static str = "";
+        const PARAMETER_SOURCE: &'static str = "";
+        const STATES: usize = 1;
+        const STATE_VARIABLES: &'static [StateVariable] = &[crate::state_variable!("x", "m", "m/s", "")];
+        const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 };
+
+        fn variables() -> Vec<Variable<Self>> {
+            vec![
+                Variable::parameter("scale", 1.0, |m: &mut Growth| &mut m.scale),
+                Variable::output("scaled", |m: &mut Growth| &mut m.scaled),
+                Variable::local("discrete_updates", |m: &mut Growth| &mut m.discrete_updates),
+            ]
+        }
+
+        fn initialize(&mut self, x: &mut [f64]) {
+            x[0] = 1.0;
+        }
+
+        fn derivatives(&self, _t: f64, x: &[f64], dx: &mut [f64]) {
+            dx[0] = x[0];
+        }
+
+        fn outputs(&mut self, _t: f64, x: &[f64]) {
+            self.scaled = self.scale * x[0];
+        }
+
+        fn discrete_update(&mut self, _t: f64, _x: &mut [f64]) {
+            self.discrete_updates += 1;
+        }
+    }
+
+    fn initialized(scale: f64) -> (Instance<Growth>, impl Fn(&str) -> u32) {
+        let info = Arc::new(ModelInfo::<Growth>::new());
+        let names: Vec<&'static str> = info.interface.variables.iter().map(|v| v.name).collect();
+        let reference = move |name: &str| names.iter().position(|n| *n == name).unwrap() as u32;
+        let callbacks = fmi2CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        };
+        let logger = Logger::new(&callbacks, c"growth".into(), false);
+        let mut instance = Instance::new(info, Kind::CoSimulation, logger, None);
+        instance.set(&[reference("scale")], "Real", |_| Value::Real(scale)).unwrap();
+        instance.setup_experiment(None, 0.0, None).unwrap();
+        instance.enter_initialization_mode().unwrap();
+        instance.exit_initialization_mode().unwrap();
+        (instance, reference)
+    }
+
+    /// Outputs and derivatives in one call, in either order: the derivatives are computed for the
+    /// second pass and equal x.
+    #[test]
+    fn get_real_reads_outputs_and_derivatives_together() {
+        let (mut instance, vr) = initialized(2.0);
+        instance.do_step(0.0, 0.1).unwrap();
+        let mut values = [0.0; 3];
+        instance.get_real(&[vr("scaled"), vr("der(x)"), vr("x")], &mut values).unwrap();
+        assert!((values[2] - 0.1f64.exp()).abs() < 1e-6, "{values:?}");
+        assert!(values[0] == 2.0 * values[2] && values[1] == values[2], "{values:?}");
+        instance.do_step(0.1, 0.1).unwrap();
+        instance.get_real(&[vr("der(x)"), vr("scaled")], &mut values[..2]).unwrap();
+        assert_eq!(values[1], 2.0 * values[0]);
+    }
+
+    /// A non-finite output is refused with its name; an unknown reference and a non-Real are refused.
+    #[test]
+    fn get_real_refuses_what_it_cannot_return() {
+        let (mut instance, vr) = initialized(f64::MAX);
+        let mut values = [0.0; 2];
+        instance.get_real(&[vr("x")], &mut values[..1]).unwrap();
+        instance.do_step(0.0, 0.1).unwrap();
+        let error = instance.get_real(&[vr("x"), vr("scaled")], &mut values).unwrap_err();
+        assert!(error.starts_with("scaled is inf at t = 0.1 s"), "{error}");
+        let error = instance.get_real(&[vr("x"), 9999], &mut values).unwrap_err();
+        assert!(error.contains("9999"), "{error}");
+        let solver = vr("solver");
+        let error = instance.get_real(&[solver], &mut values[..1]).unwrap_err();
+        assert!(error.contains("not a Real"), "{error}");
+    }
+
+    /// Without a breakpoint ahead ("none" is an infinite time) no substep end is a discrete instant.
+    #[test]
+    fn substeps_without_breakpoints_run_no_discrete_logic() {
+        let (mut instance, _) = initialized(1.0);
+        for k in 0..10 {
+            instance.do_step(f64::from(k) * 0.1, 0.1).unwrap();
+        }
+        assert_eq!(instance.data.model.discrete_updates, 0);
+    }
+}
