@@ -18,12 +18,20 @@ pub fn resolution(t: f64) -> f64 {
 /// An infinite time ("no breakpoint") is no instant: the tolerance stays finite, so no finite time
 /// is the same instant as it. NaN is the same instant as nothing.
 pub fn same_instant(a: f64, b: f64) -> bool {
+    (a - b).abs() <= RELATIVE_RESOLUTION * scale(a, b)
+}
+
+/// max(|a|, |b|, 1), at most f64::MAX: the size relative tolerances of two times scale with.
+/// Comparisons rather than f64::max, on the path of every substep: a NaN may give any finite scale,
+/// as the difference it makes fails every comparison with it anyway.
+pub fn scale(a: f64, b: f64) -> f64 {
     let (a_size, b_size) = (a.abs(), b.abs());
-    // Comparisons rather than f64::max: NaN needs no care here (it fails the test below anyway),
-    // and this is on the path of every substep.
     let larger = if a_size > b_size { a_size } else { b_size };
-    let scale = if larger > 1.0 { larger.min(f64::MAX) } else { 1.0 };
-    (a - b).abs() <= RELATIVE_RESOLUTION * scale
+    if larger > 1.0 {
+        larger.min(f64::MAX)
+    } else {
+        1.0
+    }
 }
 
 /// A clock ticking at `origin + k period`, k an integer: tick times are computed from the count,

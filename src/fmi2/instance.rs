@@ -273,7 +273,7 @@ pub const MIN_SOLVER_STEP: f64 = 1e-6;
 const TIME_TOLERANCE: f64 = 1e-9;
 
 fn close_in_time(a: f64, b: f64) -> bool {
-    (a - b).abs() <= TIME_TOLERANCE * a.abs().max(b.abs()).max(1.0)
+    (a - b).abs() <= TIME_TOLERANCE * clock::scale(a, b)
 }
 
 impl<M: Model> Instance<M> {
