@@ -51,7 +51,7 @@ pub use lookup::{LookupTable, LookupTire, SlipCurves, DEFAULT_TABLE_CSV, DEFAULT
 pub use magic_formula::{
     CorneringStiffnessForm, MagicFormula, MagicFormulaCoefficients, MagicFormulaLoaded, MagicFormulaSlip,
 };
-pub use rolling_resistance::RollingResistance;
+pub use rolling_resistance::{smooth_sign, RollingResistance};
 
 /// The state of one wheel that the tire forces depend on.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -55,12 +55,17 @@ impl RollingResistance {
 
     /// Force along x [N] on a tire under `vertical_load` [N] rolling at `speed` [m/s].
     pub fn force(&self, vertical_load: f64, speed: f64) -> f64 {
-        let direction = if self.threshold_speed > 0.0 {
-            (4.0 * speed / self.threshold_speed).tanh()
-        } else {
-            super::sign(speed)
-        };
-        -self.coefficient_at(speed) * vertical_load * direction
+        -self.coefficient_at(speed) * vertical_load * smooth_sign(speed, self.threshold_speed)
+    }
+}
+
+/// The smooth sign tanh(4 V / v_thr) of `speed` V [m/s], with which rolling resistance (and a
+/// brake) opposes the motion without pushing backwards at rest; sgn(V) for v_thr = 0 [m/s].
+pub fn smooth_sign(speed: f64, threshold_speed: f64) -> f64 {
+    if threshold_speed > 0.0 {
+        (4.0 * speed / threshold_speed).tanh()
+    } else {
+        super::sign(speed)
     }
 }
 

@@ -16,6 +16,7 @@ use crate::model::{Experiment, Lens, Model, Reads, StateVariable, Variable};
 use crate::models::held::Held;
 use crate::models::limits;
 use crate::models::ranges::{Limits, Within, INERTIA, LENGTH, MASS, MAX_SPEED};
+use crate::tire::smooth_sign;
 use crate::units::STANDARD_GRAVITY;
 use crate::units::{FOOT, MILE_PER_HOUR, POUND_FORCE, POUND_FORCE_FOOT, RPM};
 use std::path::Path;
@@ -208,7 +209,7 @@ impl Powertrain {
         let output_shaft_torque = self.gear_ratios[gear - 1] * converter.turbine;
         let drive_torque = self.final_drive_ratio * output_shaft_torque;
         // The smooth sign of the speed, shared by the brake and the rolling resistance.
-        let direction = (4.0 * speed / self.low_speed_threshold).tanh();
+        let direction = smooth_sign(speed, self.low_speed_threshold);
         let brake_torque = pedals.brake * self.max_brake_torque * direction;
         let loads = self.road_loads();
         let aero = self.drag_factor * speed * speed.abs();
