@@ -722,8 +722,8 @@ impl<M: Model> Instance<M> {
     fn snap_afresh(&self, t: f64) -> f64 {
         // The one breakpoint that can be the same instant as `t` or as a tick that is.
         let breakpoint = self.breakpoint_near(t);
-        let is_breakpoint = |instant: f64| breakpoint.filter(|&b| clock::same_instant(b, instant));
-        if let Some(b) = is_breakpoint(t) {
+        let breakpoint_same_as = |instant: f64| breakpoint.filter(|&b| clock::same_instant(b, instant));
+        if let Some(b) = breakpoint_same_as(t) {
             return b;
         }
         if M::STATES == 0 {
@@ -734,7 +734,7 @@ impl<M: Model> Instance<M> {
         if !clock::same_instant(t, tick) {
             return t;
         }
-        is_breakpoint(tick).unwrap_or(tick)
+        breakpoint_same_as(tick).unwrap_or(tick)
     }
 
     /// Whether `t` is a model breakpoint.
