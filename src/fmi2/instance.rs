@@ -1040,7 +1040,8 @@ mod tests {
     }
 
     /// Outputs and derivatives in one call, in either order: the derivatives are computed for the
-    /// second pass and equal x.
+    /// second pass. Expected values from the model's equations: der(x) = x, scaled = 2 x, and
+    /// x(0.1) = e^0.1 (the closed form of x' = x; RK4's error at these substeps is far below 1e-6).
     #[test]
     fn get_real_reads_outputs_and_derivatives_together() {
         let (mut instance, vr) = initialized(2.0);
@@ -1054,7 +1055,8 @@ mod tests {
         assert_eq!(values[1], 2.0 * values[0]);
     }
 
-    /// A non-finite output is refused with its name; an unknown reference and a non-Real are refused.
+    /// A non-finite output is refused with its name (scale = f64::MAX times x(0.1) = e^0.1 > 1
+    /// overflows); an unknown reference and a non-Real are refused.
     #[test]
     fn get_real_refuses_what_it_cannot_return() {
         let (mut instance, vr) = initialized(f64::MAX);

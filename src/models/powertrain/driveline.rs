@@ -115,11 +115,6 @@ impl Tables {
         Ok(())
     }
 
-    /// Engine torque [N m] at `throttle` [1] and engine speed [rad/s].
-    pub fn engine_torque(&self, throttle: f64, engine_speed: f64) -> f64 {
-        self.engine_torque.eval(throttle, engine_speed)
-    }
-
     /// Impeller and turbine torque at `engine_speed` [rad/s] and `speed_ratio` = turbine/engine speed:
     /// T_impeller = (ω_engine / K(SR))², T_turbine = TR(SR) T_impeller.
     pub fn converter(&self, engine_speed: f64, speed_ratio: f64) -> ConverterTorques {
@@ -239,7 +234,7 @@ mod tests {
     #[test]
     fn shipped_tables_hold_the_benchmark_data() {
         let t = shipped();
-        assert!((t.engine_torque(0.6, 2000.0 * RPM) - 297.0 * POUND_FORCE_FOOT).abs() < 1e-9);
+        assert!((t.engine_torque.eval(0.6, 2000.0 * RPM) - 297.0 * POUND_FORCE_FOOT).abs() < 1e-9);
         let stall = t.converter(1000.0 * RPM, 0.0);
         assert!((stall.impeller - (1000.0f64 / 137.465).powi(2) * POUND_FORCE_FOOT).abs() < 1e-9);
         assert!((stall.turbine / stall.impeller - 2.232).abs() < 1e-12);

@@ -176,10 +176,7 @@ impl Powertrain {
         self.road_loads.of([self.road_grade], |[angle]| {
             let (sin, cos) = angle.sin_cos();
             let weight = self.vehicle_mass * STANDARD_GRAVITY;
-            RoadLoads {
-                rolling: -self.rolling_resistance_coefficient * (weight * cos),
-                grade: -self.vehicle_mass * STANDARD_GRAVITY * sin,
-            }
+            RoadLoads { rolling: -self.rolling_resistance_coefficient * (weight * cos), grade: -weight * sin }
         })
     }
 
