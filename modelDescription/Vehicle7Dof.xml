@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Vehicle7Dof" guid="{996a82ff-342d-5086-9a10-fe16a7487b04}" description="Planar vehicle, 7 DOF (vx, vy, yaw rate, four wheel spins) with quasi-static load transfer" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="14">
+<fmiModelDescription fmiVersion="2.0" modelName="Vehicle7Dof" guid="{92eb77f6-96b1-3264-8637-50283d81f4bb}" description="Planar vehicle, 7 DOF (vx, vy, yaw rate, four wheel spins) with quasi-static load transfer" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="14">
   <ModelExchange modelIdentifier="Vehicle7Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Vehicle7Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -85,7 +85,7 @@
     </SimpleType>
     <SimpleType name="Solver">
       <Enumeration>
-        <Item name="rk4" value="1" description="classic Runge-Kutta, one substep between consecutive multiples of solver_max_step, breakpoints and communication points"/>
+        <Item name="rk4" value="1" description="classic Runge-Kutta, one substep between consecutive multiples of solver_max_step, breakpoints and communication points, split into equal parts where the model's dynamics are stiff (Vehicle7Dof's wheel spin at low speed)"/>
         <Item name="dopri5" value="2" description="Dormand-Prince 5(4) with error control to solver_tolerance inside each of those substeps"/>
       </Enumeration>
     </SimpleType>
@@ -400,13 +400,13 @@
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="solver" valueReference="100" description="Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Solver" start="1"/>
+      <Enumeration declaredType="Solver" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="solver_max_step" valueReference="101" description="Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0002" min="1e-6"/>
+      <Real unit="s" start="0.001" min="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="solver_tolerance" valueReference="102" description="Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1e-6" min="0.0"/>
+      <Real unit="1" start="1e-11" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="der(longitudinal_speed)" valueReference="103" description="Time derivative of longitudinal_speed" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="85"/>

@@ -4,6 +4,7 @@
 //! value reference, start values, range checks, the XML, the documentation, FMU-state serialization)
 //! is derived from the table built here.
 
+use crate::solver::Method;
 use std::path::Path;
 
 /// The default experiment written to modelDescription.xml.
@@ -49,6 +50,10 @@ pub trait Model: Default + Clone + Send + 'static {
     const EVENT_INDICATORS: usize = 0;
     /// Default of the `solver_max_step` parameter [s].
     const MAX_STEP: f64 = 1e-3;
+    /// Default of the `solver` parameter: the integrator inside fmi2DoStep.
+    const SOLVER: Method = Method::Rk4;
+    /// Default of the `solver_tolerance` parameter [1] (used by dopri5).
+    const SOLVER_TOLERANCE: f64 = 1e-6;
     const EXPERIMENT: Experiment;
     /// Files shipped in the FMU's resources/ folder (name, content).
     const RESOURCES: &'static [(&'static str, &'static [u8])] = &[];
@@ -108,6 +113,16 @@ pub trait Model: Default + Clone + Send + 'static {
     /// fmi2CompletedIntegratorStep): memory that only speeds up later evaluations, such as an
     /// iteration's warm start. Never a discrete decision: those belong in `discrete_update`.
     fn completed_step(&mut self, _t: f64, _x: &[f64]) {}
+
+    /// An upper estimate of the fastest decay rate [1/s] of the dynamics at (t, x), the largest
+    /// |eigenvalue| of their stiff part. Co-Simulation's RK4 splits a substep into equal parts of at
+    /// most `solver::STIFF_RATE_STEP` / rate, so that a model stiff only in some regime (a wheel's
+    /// spin at low speed) takes long substeps elsewhere. A function of the time, states, inputs,
+    /// parameters and discrete state alone, so that a run restored from an FMU state splits alike.
+    /// 0 (the default): the substep clock alone sets the substeps.
+    fn stiffness(&self, _t: f64, _x: &[f64]) -> f64 {
+        0.0
+    }
 
     /// Discrete logic at an instant: every breakpoint (a sample instant, the end of a shift delay) and
     /// every sign change of an event indicator (a wheel locking, a shift request). It may run more

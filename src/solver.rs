@@ -7,7 +7,7 @@ fmi_enum! {
     #[derive(Default)]
     pub enum Method: "Solver" {
         #[default]
-        Rk4 = "rk4", "classic Runge-Kutta, one substep between consecutive multiples of solver_max_step, breakpoints and communication points",
+        Rk4 = "rk4", "classic Runge-Kutta, one substep between consecutive multiples of solver_max_step, breakpoints and communication points, split into equal parts where the model's dynamics are stiff (Vehicle7Dof's wheel spin at low speed)",
         Dopri5 = "dopri5", "Dormand-Prince 5(4) with error control to solver_tolerance inside each of those substeps",
     }
 }
@@ -58,6 +58,27 @@ impl Rk4 {
         for i in 0..n {
             x[i] += dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
         }
+    }
+}
+
+/// Largest rate × step [1] at which an RK4 substep is taken where the model reports a stiff rate
+/// (`Model::stiffness`). RK4 is stable for a real eigenvalue λ while |λ| h < 2.79; at |λ| h = 1.5 its
+/// amplification (0.48) is still within 0.05 of e^−1.5 (0.22 and falling faster), and the stiff mode
+/// stays a fast transient on the slow motion. Chosen by measurement on Vehicle7Dof (see its note).
+pub const STIFF_RATE_STEP: f64 = 1.5;
+
+/// The most parts a stiff rate splits one substep into: beyond it (non-physical parameters) RK4 may
+/// go unstable, which the state check reports, rather than a step that takes minutes.
+const MAX_STIFF_PARTS: f64 = 1000.0;
+
+/// The end of the first RK4 substep from `start` towards `end` [s] for a model whose fastest decay
+/// rate is `rate` [1/s]: the interval in equal parts of at most STIFF_RATE_STEP / rate.
+pub fn stiff_substep_end(start: f64, end: f64, rate: f64) -> f64 {
+    let parts = ((end - start) * rate / STIFF_RATE_STEP).ceil().min(MAX_STIFF_PARTS);
+    if parts > 1.0 {
+        start + (end - start) / parts
+    } else {
+        end
     }
 }
 

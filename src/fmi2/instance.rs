@@ -10,7 +10,7 @@ use super::logger::{Category, Logger};
 use super::ModelInfo;
 use crate::clock::{self, Clock};
 use crate::model::{Access, Causality, Model, Value, Variability, Variable, VariableSpec};
-use crate::solver::{step_factor, Dopri5, Method, Rk4};
+use crate::solver::{step_factor, stiff_substep_end, Dopri5, Method, Rk4};
 use std::cell::Cell;
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -88,13 +88,13 @@ impl<M: Model> Snapshot<M> {
     /// Variables every FMU has, appended after the model's own.
     pub fn framework_variables() -> Vec<Variable<Self>> {
         vec![
-            Variable::parameter("solver", Method::Rk4, |s: &mut Self| &mut s.solver)
+            Variable::parameter("solver", M::SOLVER, |s: &mut Self| &mut s.solver)
                 .describe("Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)"),
             Variable::parameter("solver_max_step", M::MAX_STEP, |s: &mut Self| &mut s.solver_max_step)
                 .unit("s")
                 .min(MIN_SOLVER_STEP)
                 .describe("Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps"),
-            Variable::parameter("solver_tolerance", 1e-6, |s: &mut Self| &mut s.solver_tolerance)
+            Variable::parameter("solver_tolerance", M::SOLVER_TOLERANCE, |s: &mut Self| &mut s.solver_tolerance)
                 .unit("1")
                 .positive()
                 .describe("Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it"),
@@ -116,9 +116,9 @@ impl<M: Model> Snapshot<M> {
             x: vec![0.0; M::STATES],
             time: 0.0,
             phase: Phase::Instantiated,
-            solver: Method::Rk4,
+            solver: M::SOLVER,
             solver_max_step: M::MAX_STEP,
-            solver_tolerance: 1e-6,
+            solver_tolerance: M::SOLVER_TOLERANCE,
             last_successful_time: 0.0,
             terminated: false,
             discrete_time: 0.0,
@@ -265,6 +265,10 @@ pub const MAX_SUBSTEPS_PER_STEP: f64 = 1e6;
 /// non-physical parameters can make it) the substep runs to its end and the discrete logic runs
 /// there, so that a step costs at most this many bisections per substep.
 pub const MAX_STATE_EVENTS_PER_SUBSTEP: usize = 8;
+
+/// The most dopri5 trial steps in one substep: a bound on the time of a call where non-physical
+/// parameters make the dynamics so stiff that the error control shrinks the steps without end.
+pub const MAX_DOPRI5_TRIALS_PER_SUBSTEP: usize = 10_000;
 
 /// Floor of solver_max_step [s].
 pub const MIN_SOLVER_STEP: f64 = 1e-6;
@@ -802,6 +806,10 @@ impl<M: Model> Instance<M> {
             let breakpoint = self.next_breakpoint(t);
             let instant = tick.min(breakpoint);
             let next = if clock::same_instant(instant, end) || instant > end { end } else { instant };
+            if next != substep_end {
+                (substep_end, located) = (next, 0);
+            }
+            let next = self.stiff_substep_end(t, next);
             let discrete = clock::same_instant(next, breakpoint);
             if next <= t {
                 return self.fail_at(t, format!("the substep at t = {t} s does not advance the time"));
@@ -812,9 +820,6 @@ impl<M: Model> Instance<M> {
                     t,
                     format!("more than {MAX_SUBSTEPS_PER_STEP:e} substeps and breakpoints in one fmi2DoStep"),
                 );
-            }
-            if next != substep_end {
-                (substep_end, located) = (next, 0);
             }
             let locate = located < MAX_STATE_EVENTS_PER_SUBSTEP;
             let crossing = if M::STATES > 0 { self.integrate_substep(t, next, locate)? } else { None };
@@ -845,6 +850,16 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// The end of an RK4 substep from `t` towards `next` that resolves the model's stiffness at `t`.
+    fn stiff_substep_end(&self, t: f64, next: f64) -> f64 {
+        match self.data.solver {
+            Method::Rk4 => {
+                stiff_substep_end(t, next, self.data.model.stiffness(t, &self.data.x[..M::STATES]))
+            }
+            Method::Dopri5 => next,
+        }
+    }
+
     /// One substep (no longer than solver_max_step, without a breakpoint inside) with the chosen
     /// method; it ends early at the first sign change of an event indicator, whose time it returns.
     /// With `locate` false a sign change is not located: the substep ends at `end` as a crossing.
@@ -869,7 +884,21 @@ impl<M: Model> Instance<M> {
         let mut dt = end - start;
         // A sign change seen but not located: handled at the substep's end.
         let mut unlocated = false;
+        let mut trials = 0;
         while t < end {
+            trials += 1;
+            if trials > MAX_DOPRI5_TRIALS_PER_SUBSTEP {
+                return self
+                    .fail_at(
+                        t,
+                        format!(
+                            "dopri5 needed more than {MAX_DOPRI5_TRIALS_PER_SUBSTEP} steps between {start} s and {end} s \
+                             (too stiff at solver_tolerance = {:e}: check the parameters, or use solver = rk4 with a shorter solver_max_step)",
+                            self.data.solver_tolerance
+                        ),
+                    )
+                    .map(|()| None);
+            }
             let last = dt >= end - t;
             let t_next = if last { end } else { t + dt };
             let model = &self.data.model;
@@ -976,9 +1005,12 @@ mod tests {
     use crate::fmi2::types::fmi2CallbackFunctions;
     use crate::model::{Experiment, StateVariable};
 
-    /// x' = x from x(0) = 1, and an output `scaled` = scale · x that a large scale overflows once x > 1.
+    /// x' = rate · x from x(0) = 1, and an output `scaled` = scale · x that a large scale overflows
+    /// once x > 1; it reports the stiffness its parameter `stiffness` gives.
     #[derive(Debug, Clone, Default)]
     struct Growth {
+        rate: f64,
+        stiffness: f64,
         scale: f64,
         scaled: f64,
         /// Calls of discrete_update: the model has no breakpoints and no event indicators.
@@ -996,6 +1028,8 @@ mod tests {
 
         fn variables() -> Vec<Variable<Self>> {
             vec![
+                Variable::parameter("rate", 1.0, |m: &mut Growth| &mut m.rate),
+                Variable::parameter("stiffness", 0.0, |m: &mut Growth| &mut m.stiffness),
                 Variable::parameter("scale", 1.0, |m: &mut Growth| &mut m.scale),
                 Variable::output("scaled", |m: &mut Growth| &mut m.scaled),
                 Variable::local("discrete_updates", |m: &mut Growth| &mut m.discrete_updates),
@@ -1007,7 +1041,11 @@ mod tests {
         }
 
         fn derivatives(&self, _t: f64, x: &[f64], dx: &mut [f64]) {
-            dx[0] = x[0];
+            dx[0] = self.rate * x[0];
+        }
+
+        fn stiffness(&self, _t: f64, _x: &[f64]) -> f64 {
+            self.stiffness
         }
 
         fn outputs(&mut self, _t: f64, x: &[f64]) {
@@ -1020,6 +1058,10 @@ mod tests {
     }
 
     fn initialized(scale: f64) -> (Instance<Growth>, impl Fn(&str) -> u32) {
+        initialized_with(&[("scale", scale)])
+    }
+
+    fn initialized_with(parameters: &[(&str, f64)]) -> (Instance<Growth>, impl Fn(&str) -> u32) {
         let info = Arc::new(ModelInfo::<Growth>::new());
         let names: Vec<&'static str> = info.interface.variables.iter().map(|v| v.name).collect();
         let reference = move |name: &str| names.iter().position(|n| *n == name).unwrap() as u32;
@@ -1032,7 +1074,9 @@ mod tests {
         };
         let logger = Logger::new(&callbacks, c"growth".into(), false);
         let mut instance = Instance::new(info, Kind::CoSimulation, logger, None);
-        instance.set(&[reference("scale")], "Real", |_| Value::Real(scale)).unwrap();
+        for &(name, value) in parameters {
+            instance.set(&[reference(name)], "Real", |_| Value::Real(value)).unwrap();
+        }
         instance.setup_experiment(None, 0.0, None).unwrap();
         instance.enter_initialization_mode().unwrap();
         instance.exit_initialization_mode().unwrap();
@@ -1080,5 +1124,27 @@ mod tests {
             instance.do_step(f64::from(k) * 0.1, 0.1).unwrap();
         }
         assert_eq!(instance.data.model.discrete_updates, 0);
+    }
+
+    /// x' = −10⁴ x over 10 ms in 1 ms substeps: RK4's amplification at λh = −10 is
+    /// 1 − 10 + 50 − 166.7 + 416.7 ≈ 291 per substep (the closed form decays as e^(−10⁴ t)). With the
+    /// rate reported as the stiffness each substep is split into ⌈10 / STIFF_RATE_STEP⌉ parts,
+    /// whose amplification lies in (0, 1): x decays at every step.
+    #[test]
+    fn a_reported_stiffness_splits_rk4_substeps() {
+        let final_x = |stiffness: f64| {
+            let (mut instance, vr) = initialized_with(&[("rate", -1e4), ("stiffness", stiffness)]);
+            let mut x = [1.0];
+            for k in 0..10 {
+                let before = x[0];
+                instance.do_step(f64::from(k) * 1e-3, 1e-3).unwrap();
+                instance.get_real(&[vr("x")], &mut x).unwrap();
+                assert!(stiffness == 0.0 || (0.0 < x[0] && x[0] < before), "{x:?} after {before}");
+            }
+            x[0]
+        };
+        assert!(final_x(0.0) > 1e20, "RK4 at λh = -10 is unstable");
+        let split = final_x(1e4);
+        assert!(0.0 < split && split < 1e-30, "{split}");
     }
 }

@@ -337,7 +337,7 @@ def test_straight_braking_matches_longitudinal_2dof_per_wheel():
     m/4 with a quarter of the drag.  Both FMUs integrate with the same 0.1 ms RK4 substeps and
     evaluate the same equations in a different order: tolerance 1e-9 relative to the signal range
     (round-off, amplified near standstill where the wheel modes are fastest)."""
-    common = {"wheel_radius": 0.344, "wheel_inertia": 1.7, "tire_model": 7, "solver_max_step": 1e-4,
+    common = {"wheel_radius": 0.344, "wheel_inertia": 1.7, "tire_model": 7, "solver": 1, "solver_max_step": 1e-4,
               "rolling_resistance_coefficient": 0.01, "rolling_resistance_speed_coefficient": 2e-4,
               "low_speed_threshold": 0.5, "initial_speed": 25.0, "drag_coefficient": 0.3}
     m = 1200.0

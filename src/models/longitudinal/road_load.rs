@@ -102,6 +102,10 @@ pub struct TireSetup {
     pub low_speed: f64,
     /// The tire built from the above in `update`.
     pub tire: Tire,
+    /// The tire's largest longitudinal slip stiffness per unit load, max |dFx/dκ| / Fz [1], sampled
+    /// in `update` (see [`Self::sampled_slip_stiffness_per_load`]): a bound for the stiffness of the
+    /// wheel spin, which the slip makes stiff at low speed.
+    pub slip_stiffness_per_load: f64,
 }
 
 impl Default for TireSetup {
@@ -112,6 +116,7 @@ impl Default for TireSetup {
             friction: 1.0,
             low_speed: 0.5,
             tire: Tire::default(),
+            slip_stiffness_per_load: 0.0,
         }
     }
 }
@@ -126,6 +131,23 @@ impl TireSetup {
                 ..self.rolling_resistance.clone()
             },
         };
+        self.slip_stiffness_per_load = self.sampled_slip_stiffness_per_load();
+    }
+
+    /// max |ΔFx/Δκ| / Fz over the slips |κ| ≤ 0.05 (where the tires in the library are steepest) in
+    /// steps of 0.005 and the loads 1, 2, 4, 6 and 8 kN, at the road friction, without slip angle.
+    fn sampled_slip_stiffness_per_load(&self) -> f64 {
+        const SLIP_STEP: f64 = 0.005;
+        let force = |load: f64, slip: f64| self.forces(load, slip, 0.0, 10.0, 1.0).longitudinal;
+        let mut largest: f64 = 0.0;
+        for load in [1e3, 2e3, 4e3, 6e3, 8e3] {
+            for k in -10..10 {
+                let slip = f64::from(k) * SLIP_STEP;
+                let slope = (force(load, slip + SLIP_STEP) - force(load, slip)) / SLIP_STEP;
+                largest = largest.max(slope.abs() / load);
+            }
+        }
+        largest
     }
 
     /// ISO longitudinal slip κ [1], regularised below the low-speed threshold.

@@ -23,6 +23,7 @@ use super::wheel::{Standstill, Wheel, WheelBrake};
 use crate::model::{Experiment, Lens, Model, Reads, StateVariable, Variable};
 use crate::models::handling::{Path, Steering, LATERAL_MOTION_STATES};
 use crate::models::join_states;
+use crate::solver::Method;
 use crate::tire::{LoadedForces, PreparedSlip, TireForces, TireInput};
 use crate::units::STANDARD_GRAVITY;
 
@@ -352,18 +353,23 @@ impl Vehicle7Dof {
     /// Each wheel's tire input at state `x` (slips in wheel axes, no load yet) and the (sine, cosine)
     /// of the steer angle that turns the wheel axes from the body's.
     fn wheel_inputs(&self, steer: f64, x: &[f64]) -> [(TireInput, (f64, f64)); 4] {
-        let (vx, vy, r) = (x[VX], x[VY], x[YAW_RATE]);
         let steered = steer.sin_cos();
         std::array::from_fn(|i| {
-            let (xi, yi) = self.position(i);
             let (sin, cos) = if i < 2 { steered } else { (0.0, 1.0) };
-            let (u, v) = (vx - yi * r, vy + xi * r);
-            let (wheel_forward, wheel_lateral) = (u * cos + v * sin, -u * sin + v * cos);
+            let (wheel_forward, wheel_lateral) = self.wheel_centre_velocity(i, (sin, cos), x);
             let slip = self.tire.longitudinal_slip(x[WHEELS + i] * self.wheel.radius, wheel_forward);
             let slip_angle = self.tire.slip_angle(wheel_forward, wheel_lateral);
             let input = self.tire.input(0.0, slip, slip_angle, wheel_forward, self.corners[i].friction_scale);
             (input, (sin, cos))
         })
+    }
+
+    /// Forward and lateral velocity [m/s] of corner i's wheel centre in wheel axes, turned by the
+    /// steer angle's (sine, cosine) from the body's.
+    fn wheel_centre_velocity(&self, i: usize, (sin, cos): (f64, f64), x: &[f64]) -> (f64, f64) {
+        let (xi, yi) = self.position(i);
+        let (u, v) = (x[VX] - yi * x[YAW_RATE], x[VY] + xi * x[YAW_RATE]);
+        (u * cos + v * sin, -u * sin + v * cos)
     }
 
     /// The wheels at state `x`: kinematics, slips and the tire's load-independent preparation.
@@ -684,7 +690,14 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         TRIP_READS,
         TRIP_READS,
     ]);
-    const MAX_STEP: f64 = 2e-4;
+    /// dopri5 at 1e-11 by measurement (README, Benchmark): over the default experiment within
+    /// 3.8e-10 of each output's range of a dopri5 run at 1e-13, against 2.8e-8 for RK4 at 0.2 ms
+    /// substeps (the former default), in 48 % of its instructions; RK4 needs 0.2 ms wherever a
+    /// brake or steer step excites the wheels' spin, dopri5 only there. At 1e-10 its local error
+    /// shows in the derivatives of the outputs at 1e-7 m/s².
+    const MAX_STEP: f64 = 1e-3;
+    const SOLVER: Method = Method::Dopri5;
+    const SOLVER_TOLERANCE: f64 = 1e-11;
     const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 8.0, step_size: 1e-3 };
 
     fn variables() -> Vec<Variable<Self>> {
@@ -892,6 +905,28 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
         for (i, (input, _)) in self.wheel_inputs(self.steering.at(t), x).iter().enumerate() {
             [z[6 + i], z[10 + i]] = self.tire.kink_indicators(input);
         }
+    }
+
+    /// The fastest wheel-spin decay rate r_e² K_κ / (I_w max(|v_cx|, v_low)) [1/s]: the slip
+    /// κ = (r_e ω − v_cx) / max(|v_cx|, v_low) makes the spin stiff at low speed (for the default car
+    /// about 500 /s at 17 m/s, 9000 /s at v_low and below). K_κ bounds the tire's slip stiffness at
+    /// the wheel's load under the load transfer's start; the body's own rates are far slower.
+    fn stiffness(&self, t: f64, x: &[f64]) -> f64 {
+        if self.standstill.holds(Self::at_zero(x), self.held_at_rest(t)) {
+            return 0.0;
+        }
+        let loads = self.loads(self.load_transfer_start);
+        let steered = self.steering.at(t).sin_cos();
+        let per_load_and_speed =
+            self.wheel.radius * self.wheel.radius * self.tire.slip_stiffness_per_load / self.wheel.inertia;
+        (0..4)
+            .map(|i| {
+                let steer = if i < 2 { steered } else { (0.0, 1.0) };
+                let forward = self.wheel_centre_velocity(i, steer, x).0;
+                let friction_scale = self.corners[i].friction_scale.max(1.0);
+                per_load_and_speed * loads[i] * friction_scale / forward.abs().max(self.tire.low_speed)
+            })
+            .fold(0.0, f64::max)
     }
 
     /// The start of the load transfer follows the motion from substep to substep.
@@ -1111,5 +1146,36 @@ mod tests {
         snapshot.model.tire.friction = 0.9;
         let kept = bits(&snapshot.model.motion(t, &snapshot.x));
         assert_ne!(kept, before, "the road friction (a tunable parameter) is part of the key");
+    }
+
+    /// The stiffness is an upper estimate of the wheel spin's decay rate: at 3.5 s (19 m/s, braking
+    /// in the turn) and with the speeds scaled down to 2 m/s and 0.3 m/s (below v_low), it lies
+    /// between 1 and 2 times the largest −∂ω̇_i/∂ω_i, a central difference of the derivatives
+    /// (measured 1.4, 1.4 and 1.7: the estimate takes the tire's steepest slope at any slip).
+    #[test]
+    fn stiffness_bounds_the_wheel_spin_decay() {
+        let (_, snapshot) = braking_in_a_turn();
+        for speed_scale in [1.0, 0.1, 0.015] {
+            let model = fresh(&snapshot.model);
+            let mut x = snapshot.x.clone();
+            x[VX..WHEELS + 4].iter_mut().for_each(|v| *v *= speed_scale);
+            let t = 3.5;
+            let (mut plus, mut minus) = (vec![0.0; 13], vec![0.0; 13]);
+            let mut fastest: f64 = 0.0;
+            for i in 0..4 {
+                let step = 1e-6 * x[WHEELS + i].abs().max(1.0);
+                let mut moved = x.clone();
+                moved[WHEELS + i] += step;
+                model.derivatives(t, &moved, &mut plus);
+                moved[WHEELS + i] -= 2.0 * step;
+                model.derivatives(t, &moved, &mut minus);
+                fastest = fastest.max(-(plus[WHEELS + i] - minus[WHEELS + i]) / (2.0 * step));
+            }
+            let estimate = model.stiffness(t, &x);
+            assert!(
+                fastest <= estimate && estimate <= 2.0 * fastest,
+                "speed x {speed_scale}: estimate {estimate} /s, decay {fastest} /s"
+            );
+        }
     }
 }
