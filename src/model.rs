@@ -119,9 +119,9 @@ pub trait Model: Default + Clone + Send + 'static {
     /// most `solver::STIFF_RATE_STEP` / rate, so that a model stiff only in some regime (a wheel's
     /// spin at low speed) takes long substeps elsewhere. A function of the time, states, inputs,
     /// parameters and discrete state alone, so that a run restored from an FMU state splits alike.
-    /// 0 (the default): the substep clock alone sets the substeps.
-    fn stiffness(&self, _t: f64, _x: &[f64]) -> f64 {
-        0.0
+    /// None (the default): the substep clock alone sets the substeps, at no cost per substep.
+    fn stiffness(&self, _t: f64, _x: &[f64]) -> Option<f64> {
+        None
     }
 
     /// Discrete logic at an instant: every breakpoint (a sample instant, the end of a shift delay) and

@@ -74,9 +74,10 @@ const MAX_STIFF_PARTS: f64 = 1000.0;
 /// The end of the first RK4 substep from `start` towards `end` [s] for a model whose fastest decay
 /// rate is `rate` [1/s]: the interval in equal parts of at most STIFF_RATE_STEP / rate.
 pub fn stiff_substep_end(start: f64, end: f64, rate: f64) -> f64 {
-    let parts = ((end - start) * rate / STIFF_RATE_STEP).ceil().min(MAX_STIFF_PARTS);
-    if parts > 1.0 {
-        start + (end - start) / parts
+    let steps = (end - start) * rate / STIFF_RATE_STEP;
+    // Compared first: `ceil` is a function call on baseline x86_64, and most models report no rate.
+    if steps > 1.0 {
+        start + (end - start) / steps.ceil().min(MAX_STIFF_PARTS)
     } else {
         end
     }

@@ -2,8 +2,8 @@
 //! (-, 0 or +) of one of its event indicators changes (`Model::event_indicators`).
 //!
 //! Co-Simulation checks the indicators after every accepted integration step and locates the first
-//! sign change by bisection on the step, integrating again from its start, to the clock resolution;
-//! the step then ends there and `discrete_update` runs. Model Exchange hands the indicators to the
+//! sign change on the step to the clock resolution (regula falsi with bisection as its safeguard),
+//! integrating again from its start; the step then ends there and `discrete_update` runs. Model Exchange hands the indicators to the
 //! importer's root finder; fmi2NewDiscreteStates sees the change against the indicators remembered
 //! at the last event or completed integrator step and runs the same `discrete_update`. Inputs set
 //! between steps can change a sign too: Co-Simulation checks at the start of each fmi2DoStep.
@@ -27,6 +27,27 @@ fn sign(z: f64) -> i8 {
 /// Whether any indicator changed its sign class from `before` to `after`.
 pub fn crossed(before: &[f64], after: &[f64]) -> bool {
     before.iter().zip(after).any(|(&a, &b)| sign(a) != sign(b))
+}
+
+/// The earliest root, by linear interpolation between the values `low` at time `before` and `high`
+/// at `after`, of the indicators whose sign class at `after` differs from `reference`'s; None if
+/// no interpolation gives a time (non-finite values).
+fn earliest_secant_root(
+    (before, low): (f64, &[f64]),
+    (after, high): (f64, &[f64]),
+    reference: &[f64],
+) -> Option<f64> {
+    let mut earliest: Option<f64> = None;
+    for ((&z_low, &z_high), &z_reference) in low.iter().zip(high).zip(reference) {
+        if sign(z_high) == sign(z_reference) {
+            continue;
+        }
+        let root = before + (after - before) * (z_low / (z_low - z_high));
+        if root.is_finite() && earliest.is_none_or(|t| root < t) {
+            earliest = Some(root);
+        }
+    }
+    earliest
 }
 
 impl<M: Model> Instance<M> {
@@ -92,15 +113,44 @@ impl<M: Model> Instance<M> {
         if !locate {
             return Some(end);
         }
+        // Regula falsi with the Illinois rule (the value at an end that stays twice in a row is
+        // halved), and a bisection after every interpolation that did not halve the bracket:
+        // superlinear on the smooth indicators of an integration step, and at most twice the
+        // trials of bisection where an indicator jumps.
         let (mut before, mut after) = (start, end);
+        self.indicators_before.copy_from_slice(&self.indicators);
+        self.indicators_after.copy_from_slice(&self.indicators_now);
+        let mut last_interpolated_from = None;
+        let mut last_moved_after = None;
         while after - before > clock::resolution(after) {
-            let middle = 0.5 * (before + after);
+            let width = after - before;
+            let bisect = last_interpolated_from.is_some_and(|last: f64| width > 0.5 * last);
+            last_interpolated_from = (!bisect).then_some(width);
+            let middle = if bisect {
+                0.5 * (before + after)
+            } else {
+                let margin = 0.25 * clock::resolution(after);
+                let secant = earliest_secant_root(
+                    (before, &self.indicators_before),
+                    (after, &self.indicators_after),
+                    &self.indicators,
+                );
+                secant.map_or(0.5 * (before + after), |t| t.max(before + margin).min(after - margin))
+            };
             self.step_from(start, middle);
-            if self.indicators_crossed(inside(middle)) {
+            let moved_after = self.indicators_crossed(inside(middle));
+            let (moved, stayed) = if moved_after {
                 after = middle;
+                (&mut self.indicators_after, &mut self.indicators_before)
             } else {
                 before = middle;
+                (&mut self.indicators_before, &mut self.indicators_after)
+            };
+            moved.copy_from_slice(&self.indicators_now);
+            if last_moved_after == Some(moved_after) {
+                stayed.iter_mut().for_each(|z| *z *= 0.5);
             }
+            last_moved_after = Some(moved_after);
         }
         self.step_from(start, after);
         Some(after)
@@ -129,5 +179,25 @@ impl<M: Model> Instance<M> {
                 self.data.x.copy_from_slice(&self.x_trial);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::earliest_secant_root;
+
+    /// Linear interpolation of each changed indicator between (1, z_low) and (2, z_high), by hand:
+    /// 1 → −1 has its root at 1.5, −3 → 1 at 1 + 3/4, 0 → 2 at the start; an indicator that keeps its
+    /// sign class is skipped, and a NaN gives no time.
+    #[test]
+    fn secant_root_is_the_earliest_over_the_changed_indicators() {
+        let root = |low: &[f64], high: &[f64], reference: &[f64]| {
+            earliest_secant_root((1.0, low), (2.0, high), reference)
+        };
+        assert_eq!(root(&[1.0, -3.0, 5.0], &[-1.0, 1.0, 4.0], &[1.0, -3.0, 5.0]), Some(1.5));
+        assert_eq!(root(&[1.0, -3.0], &[2.0, 1.0], &[1.0, -3.0]), Some(1.75));
+        assert_eq!(root(&[1.0, 0.0], &[-1.0, 2.0], &[1.0, 0.0]), Some(1.0));
+        assert_eq!(root(&[1.0, 2.0], &[3.0, 4.0], &[1.0, 2.0]), None);
+        assert_eq!(root(&[f64::NAN], &[-1.0], &[1.0]), None);
     }
 }

@@ -61,7 +61,9 @@ pub enum RealSlot {
     Inline(usize),
     /// A derivative `der(x)`: computed on demand, then read through its accessor.
     Derivative,
-    /// Stored outside the snapshot's own memory (a state in `Snapshot::x`): read through the accessor.
+    /// The continuous state `Snapshot::x[i]`.
+    State(usize),
+    /// Stored elsewhere outside the snapshot's own memory: read through the accessor.
     Accessor,
     /// Not a Real.
     NotReal,
@@ -71,8 +73,8 @@ pub enum RealSlot {
 ///
 /// An accessor is a field path ([`crate::model::Lens`]): it leads to the same place in every value of
 /// the type, so the offset it gives in the probe is the offset in every snapshot. A place outside
-/// the probe's own bytes (behind a `Vec` or `Box`) is not an offset of the type and stays an accessor;
-/// so does any offset at which the probe does not read back the distinct value written through the
+/// the probe's own bytes (behind a `Vec` or `Box`) is not an offset of the type: inside the state
+/// vector `Snapshot::x` it is that state's index, elsewhere it stays an accessor; so does any offset at which the probe does not read back the distinct value written through the
 /// accessor (two variables on one place).
 fn real_slots<M: Model>(info: &ModelInfo<M>) -> Vec<RealSlot> {
     let mut probe = Snapshot::at_start(info);
@@ -87,8 +89,11 @@ fn real_slots<M: Model>(info: &ModelInfo<M>) -> Vec<RealSlot> {
             _ if spec.derivative_of.is_some() => RealSlot::Derivative,
             Access::Real(field) => {
                 let place = std::ptr::from_mut(field(&mut probe)) as usize;
+                let states = probe.x.as_ptr_range();
                 if place >= start && place + std::mem::size_of::<f64>() <= end {
                     RealSlot::Inline(place - start)
+                } else if (states.start as usize..states.end as usize).contains(&place) {
+                    RealSlot::State((place - states.start as usize) / std::mem::size_of::<f64>())
                 } else {
                     RealSlot::Accessor
                 }

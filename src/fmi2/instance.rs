@@ -253,6 +253,10 @@ pub struct Instance<M: Model> {
     pub(super) indicators: Vec<f64>,
     /// The event indicators at the point being checked.
     pub(super) indicators_now: Vec<f64>,
+    /// While a sign change is located: the indicators at the ends of the bracket (those at an end
+    /// that stays are halved, the Illinois rule).
+    pub(super) indicators_before: Vec<f64>,
+    pub(super) indicators_after: Vec<f64>,
     /// Keeps the strings returned by fmi2GetString alive until the next call.
     returned_strings: Vec<CString>,
 }
@@ -263,7 +267,7 @@ pub const MAX_SUBSTEPS_PER_STEP: f64 = 1e6;
 
 /// The most state events located inside one substep. Beyond it (an indicator that chatters, as
 /// non-physical parameters can make it) the substep runs to its end and the discrete logic runs
-/// there, so that a step costs at most this many bisections per substep.
+/// there, so that a step costs at most this many locations per substep.
 pub const MAX_STATE_EVENTS_PER_SUBSTEP: usize = 8;
 
 /// The most dopri5 trial steps in one substep: a bound on the time of a call where non-physical
@@ -301,6 +305,8 @@ impl<M: Model> Instance<M> {
             x_trial: vec![0.0; M::STATES],
             indicators: vec![0.0; M::EVENT_INDICATORS],
             indicators_now: vec![0.0; M::EVENT_INDICATORS],
+            indicators_before: vec![0.0; M::EVENT_INDICATORS],
+            indicators_after: vec![0.0; M::EVENT_INDICATORS],
             returned_strings: Vec::new(),
         }
     }
@@ -545,6 +551,7 @@ impl<M: Model> Instance<M> {
             let index = vr as usize;
             *value = match info.real_slots.get(index) {
                 Some(&RealSlot::Inline(offset)) => inline_real(data, offset),
+                Some(&RealSlot::State(i)) => data.x[i],
                 Some(RealSlot::Derivative) if !derivatives_fresh => return None,
                 Some(RealSlot::Derivative | RealSlot::Accessor) => match info.access.get(index) {
                     Some(Access::Real(field)) => *field(data),
@@ -852,11 +859,9 @@ impl<M: Model> Instance<M> {
 
     /// The end of an RK4 substep from `t` towards `next` that resolves the model's stiffness at `t`.
     fn stiff_substep_end(&self, t: f64, next: f64) -> f64 {
-        match self.data.solver {
-            Method::Rk4 => {
-                stiff_substep_end(t, next, self.data.model.stiffness(t, &self.data.x[..M::STATES]))
-            }
-            Method::Dopri5 => next,
+        match (self.data.solver, self.data.model.stiffness(t, &self.data.x[..M::STATES])) {
+            (Method::Rk4, Some(rate)) => stiff_substep_end(t, next, rate),
+            _ => next,
         }
     }
 
@@ -1044,8 +1049,8 @@ mod tests {
             dx[0] = self.rate * x[0];
         }
 
-        fn stiffness(&self, _t: f64, _x: &[f64]) -> f64 {
-            self.stiffness
+        fn stiffness(&self, _t: f64, _x: &[f64]) -> Option<f64> {
+            Some(self.stiffness)
         }
 
         fn outputs(&mut self, _t: f64, x: &[f64]) {

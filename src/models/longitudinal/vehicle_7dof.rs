@@ -911,9 +911,9 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
     /// κ = (r_e ω − v_cx) / max(|v_cx|, v_low) makes the spin stiff at low speed (for the default car
     /// about 500 /s at 17 m/s, 9000 /s at v_low and below). K_κ bounds the tire's slip stiffness at
     /// the wheel's load under the load transfer's start; the body's own rates are far slower.
-    fn stiffness(&self, t: f64, x: &[f64]) -> f64 {
+    fn stiffness(&self, t: f64, x: &[f64]) -> Option<f64> {
         if self.standstill.holds(Self::at_zero(x), self.held_at_rest(t)) {
-            return 0.0;
+            return Some(0.0);
         }
         let loads = self.loads(self.load_transfer_start);
         let steered = self.steering.at(t).sin_cos();
@@ -926,7 +926,7 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
                 let friction_scale = self.corners[i].friction_scale.max(1.0);
                 per_load_and_speed * loads[i] * friction_scale / forward.abs().max(self.tire.low_speed)
             })
-            .fold(0.0, f64::max)
+            .reduce(f64::max)
     }
 
     /// The start of the load transfer follows the motion from substep to substep.
@@ -1171,7 +1171,7 @@ mod tests {
                 model.derivatives(t, &moved, &mut minus);
                 fastest = fastest.max(-(plus[WHEELS + i] - minus[WHEELS + i]) / (2.0 * step));
             }
-            let estimate = model.stiffness(t, &x);
+            let estimate = model.stiffness(t, &x).unwrap();
             assert!(
                 fastest <= estimate && estimate <= 2.0 * fastest,
                 "speed x {speed_scale}: estimate {estimate} /s, decay {fastest} /s"
