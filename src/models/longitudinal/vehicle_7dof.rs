@@ -692,7 +692,7 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
     ]);
     /// dopri5 at 1e-11 by measurement (README, Benchmark): over the default experiment within
     /// 3.8e-10 of each output's range of a dopri5 run at 1e-13, against 2.8e-8 for RK4 at 0.2 ms
-    /// substeps (the former default), in 48 % of its instructions; RK4 needs 0.2 ms wherever a
+    /// substeps (the former default), in 47 % of its instructions; RK4 needs 0.2 ms wherever a
     /// brake or steer step excites the wheels' spin, dopri5 only there. At 1e-10 its local error
     /// shows in the derivatives of the outputs at 1e-7 m/s².
     const MAX_STEP: f64 = 1e-3;
