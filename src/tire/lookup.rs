@@ -282,24 +282,38 @@ impl Default for LookupTire {
     }
 }
 
-impl TireModel for LookupTire {
-    fn contact_forces(&self, input: &TireInput) -> ContactForces {
+impl LookupTire {
+    /// `curve` at `slip` on the slip axis scaled by the road friction, at the input's load: the
+    /// value with the policy of the module docs, times the friction scale (0 on a road without friction).
+    fn curve_value(&self, curve: &SlipCurves, slip: f64, input: &TireInput) -> f64 {
         let scale = input.friction / self.reference_friction;
         if scale <= 0.0 {
+            return 0.0;
+        }
+        scale * curve.value(&self.table.loads, slip / scale, input.vertical_load)
+    }
+}
+
+impl TireModel for LookupTire {
+    fn contact_forces(&self, input: &TireInput) -> ContactForces {
+        if input.friction / self.reference_friction <= 0.0 {
             return ContactForces::default();
         }
         let table = &*self.table;
-        let (loads, fz) = (&table.loads[..], input.vertical_load);
-        let curve = |c: &SlipCurves, slip: f64| scale * c.value(loads, slip / scale, fz);
+        let curve = |c: &SlipCurves, slip: f64| self.curve_value(c, slip, input);
         let lateral = curve(&table.lateral_force, input.slip_angle);
         ContactForces {
-            longitudinal: curve(&table.longitudinal_force, input.longitudinal_slip),
+            longitudinal: self.longitudinal_force(input),
             lateral,
             aligning_moment: match &table.aligning_moment {
                 Some(c) => curve(c, input.slip_angle),
                 None => trail_moment(self.pneumatic_trail, lateral),
             },
         }
+    }
+
+    fn longitudinal_force(&self, input: &TireInput) -> f64 {
+        self.curve_value(&self.table.longitudinal_force, input.longitudinal_slip, input)
     }
 
     /// The tables' kinks in κ and α, on the slip axes scaled by the road friction as the forces are;

@@ -139,6 +139,12 @@ pub trait TireModel {
     /// Fx, Fy, Mz for `input` (ISO signs, SI units).
     fn contact_forces(&self, input: &TireInput) -> ContactForces;
 
+    /// Fx alone [N], for a model without side forces (a quarter vehicle); a tire model whose Fx
+    /// needs none of the other forces' work computes only it.
+    fn longitudinal_force(&self, input: &TireInput) -> f64 {
+        self.contact_forces(input).longitudinal
+    }
+
     /// Which inputs each force uses.
     fn dependencies(&self) -> ForceDependencies;
 
@@ -194,35 +200,34 @@ impl Default for TireModelKind {
     }
 }
 
+/// `$call` with `$model` bound to the model inside the [`TireModelKind`] `$kind`.
+macro_rules! on_model {
+    ($kind:expr, $model:ident => $call:expr) => {
+        match $kind {
+            TireModelKind::Linear($model) => $call,
+            TireModelKind::Dugoff($model) => $call,
+            TireModelKind::MagicFormula($model) => $call,
+            TireModelKind::Calspan($model) => $call,
+            TireModelKind::Lookup($model) => $call,
+        }
+    };
+}
+
 impl TireModel for TireModelKind {
     fn contact_forces(&self, input: &TireInput) -> ContactForces {
-        match self {
-            TireModelKind::Linear(m) => m.contact_forces(input),
-            TireModelKind::Dugoff(m) => m.contact_forces(input),
-            TireModelKind::MagicFormula(m) => m.contact_forces(input),
-            TireModelKind::Calspan(m) => m.contact_forces(input),
-            TireModelKind::Lookup(m) => m.contact_forces(input),
-        }
+        on_model!(self, m => m.contact_forces(input))
+    }
+
+    fn longitudinal_force(&self, input: &TireInput) -> f64 {
+        on_model!(self, m => m.longitudinal_force(input))
     }
 
     fn dependencies(&self) -> ForceDependencies {
-        match self {
-            TireModelKind::Linear(m) => m.dependencies(),
-            TireModelKind::Dugoff(m) => m.dependencies(),
-            TireModelKind::MagicFormula(m) => m.dependencies(),
-            TireModelKind::Calspan(m) => m.dependencies(),
-            TireModelKind::Lookup(m) => m.dependencies(),
-        }
+        on_model!(self, m => m.dependencies())
     }
 
     fn kink_indicator(&self, input: &TireInput) -> f64 {
-        match self {
-            TireModelKind::Linear(m) => m.kink_indicator(input),
-            TireModelKind::Dugoff(m) => m.kink_indicator(input),
-            TireModelKind::MagicFormula(m) => m.kink_indicator(input),
-            TireModelKind::Calspan(m) => m.kink_indicator(input),
-            TireModelKind::Lookup(m) => m.kink_indicator(input),
-        }
+        on_model!(self, m => m.kink_indicator(input))
     }
 }
 
@@ -335,6 +340,12 @@ impl<M: TireModel> Tire<M> {
     }
 
     /// All forces on the tire for `input`.
+    /// Fx and the rolling resistance [N] alone, for a model without side forces.
+    pub fn longitudinal_forces(&self, input: &TireInput) -> (f64, f64) {
+        let rolling_resistance = self.rolling_resistance.force(input.vertical_load, input.speed);
+        (self.model.longitudinal_force(input), rolling_resistance)
+    }
+
     pub fn forces(&self, input: &TireInput) -> TireForces {
         let contact = self.model.contact_forces(input);
         TireForces {

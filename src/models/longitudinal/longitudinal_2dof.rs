@@ -117,7 +117,7 @@ impl Longitudinal2Dof {
         let load = self.load_share * self.mass * STANDARD_GRAVITY * cos;
         let grade = self.mass * STANDARD_GRAVITY * sin;
         let slip = self.tire.longitudinal_slip(omega * r, v);
-        let forces = self.tire.forces(load, slip, 0.0, v, self.friction_scale);
+        let (tire, rolling) = self.tire.longitudinal_forces(load, slip, v, self.friction_scale);
         let commanded_pressure = self.brake_pressure + self.test_brake.at(t);
         let brake = self.abs.torque(x[PRESSURE]) + self.brake_torque;
         // At rest the tire must carry the wind and grade forces; the brake holds the wheel against them.
@@ -127,14 +127,14 @@ impl Longitudinal2Dof {
         Balance {
             load,
             slip,
-            tire: forces.longitudinal,
-            rolling: forces.rolling_resistance,
+            tire,
+            rolling,
             drag: self.aero.drag(v, self.head_wind),
             grade,
             commanded_pressure,
             braking: commanded_pressure > 0.0 || self.brake_torque > 0.0,
             brake,
-            free_torque: self.drive_torque - r * forces.longitudinal + r * forces.rolling_resistance,
+            free_torque: self.drive_torque - r * tire + r * rolling,
             hold_margin,
             held_at_rest: hold_margin > 0.0,
         }

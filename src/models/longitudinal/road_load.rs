@@ -10,7 +10,7 @@ use crate::fmi_enum;
 use crate::model::{Lens, Variable};
 use crate::tire::{
     Calspan, Dugoff, Linear, LookupTable, LookupTire, MagicFormula, RollingResistance, SlipCurves, Tire,
-    TireForces, TireInput, TireModel, TireModelKind,
+    TireInput, TireModel, TireModelKind,
 };
 use std::sync::Arc;
 
@@ -138,7 +138,7 @@ impl TireSetup {
     /// steps of 0.005 and the loads 1, 2, 4, 6 and 8 kN, at the road friction, without slip angle.
     fn sampled_slip_stiffness_per_load(&self) -> f64 {
         const SLIP_STEP: f64 = 0.005;
-        let force = |load: f64, slip: f64| self.forces(load, slip, 0.0, 10.0, 1.0).longitudinal;
+        let force = |load: f64, slip: f64| self.longitudinal_forces(load, slip, 10.0, 1.0).0;
         let mut largest: f64 = 0.0;
         for load in [1e3, 2e3, 4e3, 6e3, 8e3] {
             for k in -10..10 {
@@ -160,20 +160,14 @@ impl TireSetup {
         crate::tire::iso_slip_angle(forward_speed, lateral_speed, self.low_speed)
     }
 
-    /// Tire forces for load `load` [N], slips κ and α, wheel-centre forward speed `speed` [m/s] and
-    /// friction scale `friction_scale` [1] (the road friction is friction_coefficient times the scale).
-    pub fn forces(
-        &self,
-        load: f64,
-        slip: f64,
-        slip_angle: f64,
-        speed: f64,
-        friction_scale: f64,
-    ) -> TireForces {
-        self.tire.forces(&self.input(load, slip, slip_angle, speed, friction_scale))
+    /// Fx and the rolling resistance [N] without slip angle, for load `load` [N], slip κ, wheel-centre
+    /// forward speed `speed` [m/s] and friction scale `friction_scale` [1] (the road friction is
+    /// friction_coefficient times the scale).
+    pub fn longitudinal_forces(&self, load: f64, slip: f64, speed: f64, friction_scale: f64) -> (f64, f64) {
+        self.tire.longitudinal_forces(&self.input(load, slip, 0.0, speed, friction_scale))
     }
 
-    /// The tire input of [`Self::forces`].
+    /// The tire input for these quantities and slip angle α [rad].
     pub fn input(&self, load: f64, slip: f64, slip_angle: f64, speed: f64, friction_scale: f64) -> TireInput {
         TireInput {
             vertical_load: load.max(0.0),
@@ -268,6 +262,32 @@ impl Aerodynamics {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Fx computed alone is Fx of the full contact forces, bit for bit, for every vehicle tire, over
+    /// slips from locked to spinning, loads inside and outside the tables' nodes, and three frictions.
+    #[test]
+    fn longitudinal_force_alone_is_that_of_the_contact_forces() {
+        for &choice in VehicleTire::ALL {
+            let model = choice.model();
+            for k in -25..=25 {
+                for (load, friction) in [(500.0, 1.0), (3000.0, 0.5), (9000.0, 1.2), (3000.0, 0.0)] {
+                    let input = TireInput {
+                        vertical_load: load,
+                        longitudinal_slip: f64::from(k) * 0.04,
+                        friction,
+                        speed: 20.0,
+                        ..TireInput::default()
+                    };
+                    let full = model.contact_forces(&input).longitudinal;
+                    assert_eq!(
+                        model.longitudinal_force(&input).to_bits(),
+                        full.to_bits(),
+                        "{choice:?} {input:?}"
+                    );
+                }
+            }
+        }
+    }
 
     /// The mu-slip tire gives exactly −μ(s) Fz at and between the table's nodes, at any load.
     #[test]
