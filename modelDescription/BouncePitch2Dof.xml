@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BouncePitch2Dof" guid="{11054b1b-d749-e296-b94d-b487bdf0641c}" description="Bounce and pitch, 2 DOF: rigid body on front and rear suspensions standing on the road (no wheel masses)" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BouncePitch2Dof" guid="{17441f6a-1c78-5c22-f7fa-f8222a0fe171}" description="Bounce and pitch, 2 DOF: rigid body on front and rear suspensions standing on the road (no wheel masses)" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BouncePitch2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="BouncePitch2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -199,7 +199,7 @@
     <ScalarVariable name="damping_ratio_2" valueReference="37" description="Damping ratio -Re(lambda)/|lambda| of mode 2; follows the tunable suspension damping" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="38" description="Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver" valueReference="38" description="Integrator inside fmi2DoStep: rk4 (fixed substeps, split where the model is stiff) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="solver_max_step" valueReference="39" description="Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps" causality="parameter" variability="fixed" initial="exact">

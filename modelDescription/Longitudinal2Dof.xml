@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Longitudinal2Dof" guid="{e69d2587-034c-cf28-6c0a-9c6b8f19759b}" description="Longitudinal quarter vehicle, 2 DOF (speed, wheel spin) with brake hydraulics and ABS" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="Longitudinal2Dof" guid="{82c0ef8c-7f6d-0be4-228e-4b8613e70574}" description="Longitudinal quarter vehicle, 2 DOF (speed, wheel spin) with brake hydraulics and ABS" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="Longitudinal2Dof" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Longitudinal2Dof" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -267,7 +267,7 @@
     <ScalarVariable name="standstill" valueReference="52" description="Vehicle held at rest (discrete state; vehicle_stopped reports it)" causality="local" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="53" description="Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver" valueReference="53" description="Integrator inside fmi2DoStep: rk4 (fixed substeps, split where the model is stiff) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="solver_max_step" valueReference="54" description="Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TireLookup" guid="{8979d29f-290a-feae-b8af-d78d35b72e94}" description="Look-up-table tire: Fx(kappa, Fz), Fy(alpha, Fz), Mz(alpha, Fz) interpolated bilinearly from a CSV table" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TireLookup" guid="{d5f4113a-d57a-6fc6-547d-587bf3ccd7bb}" description="Look-up-table tire: Fx(kappa, Fz), Fy(alpha, Fz), Mz(alpha, Fz) interpolated bilinearly from a CSV table" author="vdfmu developers" version="0.1.0" license="MIT" generationTool="vdfmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="TireLookup" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="TireLookup" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -133,7 +133,7 @@
     <ScalarVariable name="longitudinal_slip_total" valueReference="22" description="Longitudinal slip the forces are computed for: longitudinal_slip plus the sweep" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="23" description="Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver" valueReference="23" description="Integrator inside fmi2DoStep: rk4 (fixed substeps, split where the model is stiff) or dopri5 (error-controlled substeps)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="solver_max_step" valueReference="24" description="Substep clock: substeps end at every multiple of this (and at breakpoints and communication points), where discrete logic runs; at least 1e-6 s, and one fmi2DoStep takes at most 1e6 substeps" causality="parameter" variability="fixed" initial="exact">

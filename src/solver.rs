@@ -63,8 +63,9 @@ impl Rk4 {
 
 /// Largest rate × step [1] at which an RK4 substep is taken where the model reports a stiff rate
 /// (`Model::stiffness`). RK4 is stable for a real eigenvalue λ while |λ| h < 2.79; at |λ| h = 1.5 its
-/// amplification (0.48) is still within 0.05 of e^−1.5 (0.22 and falling faster), and the stiff mode
-/// stays a fast transient on the slow motion. Chosen by measurement on Vehicle7Dof (see its note).
+/// amplification 1 − 1.5 + 1.125 − 0.5625 + 0.211 = 0.27 is near e^−1.5 = 0.22, so the stiff mode
+/// decays as a fast transient on the slow motion, with margin for an estimate that is low. With it
+/// Vehicle7Dof's rk4 run at 1 ms substeps stays within 2.1e-5 of the reference (README, Benchmark).
 pub const STIFF_RATE_STEP: f64 = 1.5;
 
 /// The most parts a stiff rate splits one substep into: beyond it (non-physical parameters) RK4 may
@@ -75,7 +76,7 @@ const MAX_STIFF_PARTS: f64 = 1000.0;
 /// rate is `rate` [1/s]: the interval in equal parts of at most STIFF_RATE_STEP / rate.
 pub fn stiff_substep_end(start: f64, end: f64, rate: f64) -> f64 {
     let steps = (end - start) * rate / STIFF_RATE_STEP;
-    // Compared first: `ceil` is a function call on baseline x86_64, and most models report no rate.
+    // Compared first: `ceil` is a function call on baseline x86_64, needed only where a split is.
     if steps > 1.0 {
         start + (end - start) / steps.ceil().min(MAX_STIFF_PARTS)
     } else {

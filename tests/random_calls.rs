@@ -42,8 +42,9 @@ const MAX_REPORTS: usize = 4;
 
 /// The longest a single call may take before it counts as a hang [s]. The FMI layer documents
 /// a floor of solver_max_step (1e-6 s) and a maximum number of substeps per fmi2DoStep; at the
-/// slowest FMU's cost per substep (Vehicle7Dof, about 10 µs with rk4, `vdfmu bench`) that bounds a
-/// call to a few seconds. 30 s leaves room for a loaded 2-core CI machine.
+/// slowest FMU's cost per substep (Vehicle7Dof, about 20 µs per 1 ms substep with its default dopri5,
+/// `vdfmu bench`, and at most 10 000 dopri5 trials in one substep) that bounds a call to a few
+/// seconds. 30 s leaves room for a loaded 2-core CI machine.
 fn call_limit() -> Duration {
     let seconds = env_f64("VDFMU_FUZZ_CALL_LIMIT").unwrap_or(30.0);
     Duration::from_secs_f64(seconds)

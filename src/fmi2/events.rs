@@ -3,8 +3,8 @@
 //!
 //! Co-Simulation checks the indicators after every accepted integration step and locates the first
 //! sign change on the step to the clock resolution (regula falsi with bisection as its safeguard),
-//! integrating again from its start; the step then ends there and `discrete_update` runs. Model Exchange hands the indicators to the
-//! importer's root finder; fmi2NewDiscreteStates sees the change against the indicators remembered
+//! integrating again from its start; the step then ends there and `discrete_update` runs. Model
+//! Exchange hands the indicators to the importer's root finder; fmi2NewDiscreteStates sees the change against the indicators remembered
 //! at the last event or completed integrator step and runs the same `discrete_update`. Inputs set
 //! between steps can change a sign too: Co-Simulation checks at the start of each fmi2DoStep.
 

@@ -74,8 +74,9 @@ pub enum RealSlot {
 /// An accessor is a field path ([`crate::model::Lens`]): it leads to the same place in every value of
 /// the type, so the offset it gives in the probe is the offset in every snapshot. A place outside
 /// the probe's own bytes (behind a `Vec` or `Box`) is not an offset of the type: inside the state
-/// vector `Snapshot::x` it is that state's index, elsewhere it stays an accessor; so does any offset at which the probe does not read back the distinct value written through the
-/// accessor (two variables on one place).
+/// vector `Snapshot::x` it is that state's index, elsewhere it stays an accessor; so does any offset
+/// at which the probe does not read back the distinct value written through the accessor (two
+/// variables on one place).
 fn real_slots<M: Model>(info: &ModelInfo<M>) -> Vec<RealSlot> {
     let mut probe = Snapshot::at_start(info);
     let start = std::ptr::addr_of!(probe) as usize;

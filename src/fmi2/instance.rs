@@ -89,7 +89,7 @@ impl<M: Model> Snapshot<M> {
     pub fn framework_variables() -> Vec<Variable<Self>> {
         vec![
             Variable::parameter("solver", M::SOLVER, |s: &mut Self| &mut s.solver)
-                .describe("Integrator inside fmi2DoStep: rk4 (fixed substeps) or dopri5 (error-controlled substeps)"),
+                .describe("Integrator inside fmi2DoStep: rk4 (fixed substeps, split where the model is stiff) or dopri5 (error-controlled substeps)"),
             Variable::parameter("solver_max_step", M::MAX_STEP, |s: &mut Self| &mut s.solver_max_step)
                 .unit("s")
                 .min(MIN_SOLVER_STEP)
@@ -858,11 +858,13 @@ impl<M: Model> Instance<M> {
     }
 
     /// The end of an RK4 substep from `t` towards `next` that resolves the model's stiffness at `t`.
+    /// dopri5 controls its own steps: the model is not asked.
     fn stiff_substep_end(&self, t: f64, next: f64) -> f64 {
-        match (self.data.solver, self.data.model.stiffness(t, &self.data.x[..M::STATES])) {
-            (Method::Rk4, Some(rate)) => stiff_substep_end(t, next, rate),
-            _ => next,
+        if self.data.solver != Method::Rk4 {
+            return next;
         }
+        let rate = self.data.model.stiffness(t, &self.data.x[..M::STATES]);
+        rate.map_or(next, |rate| stiff_substep_end(t, next, rate))
     }
 
     /// One substep (no longer than solver_max_step, without a breakpoint inside) with the chosen

@@ -923,6 +923,9 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
             .map(|i| {
                 let steer = if i < 2 { steered } else { (0.0, 1.0) };
                 let forward = self.wheel_centre_velocity(i, steer, x).0;
+                // The slope was sampled at the road friction. A look-up tire's slope grows with μ,
+                // so a wheel with a larger friction scale scales it up; a smaller scale keeps the
+                // road's bound (an overestimate, which only costs substeps).
                 let friction_scale = self.corners[i].friction_scale.max(1.0);
                 per_load_and_speed * loads[i] * friction_scale / forward.abs().max(self.tire.low_speed)
             })
@@ -1149,7 +1152,7 @@ mod tests {
     }
 
     /// The stiffness is an upper estimate of the wheel spin's decay rate: at 3.5 s (19 m/s, braking
-    /// in the turn) and with the speeds scaled down to 2 m/s and 0.3 m/s (below v_low), it lies
+    /// in the turn) and with the speeds scaled down to 1.7 m/s and 0.25 m/s (below v_low), it lies
     /// between 1 and 2 times the largest −∂ω̇_i/∂ω_i, a central difference of the derivatives
     /// (measured 1.4, 1.4 and 1.7: the estimate takes the tire's steepest slope at any slip).
     #[test]
