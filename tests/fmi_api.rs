@@ -274,6 +274,31 @@ fn setup_experiment_takes_or_omits_tolerance_and_stop_time() {
     assert!(logged(&slave, &["tolerance -1 must be > 0"]));
 }
 
+/// fmi2SetupExperiment's tolerance tightens solver_tolerance and never loosens it (the model's own
+/// default, 1e-11 for Vehicle7Dof, 1e-6 elsewhere, is what its accuracy was measured at); the
+/// parameter set afterwards still wins either way.
+#[test]
+fn setup_experiment_tolerance_only_tightens_the_solver_tolerance() {
+    let fmu = open("Vehicle7Dof");
+    let tolerance = [fmu.vr("solver_tolerance")];
+    let read = |slave: &mut Slave| {
+        let mut value = [0.0];
+        slave.get_real(&tolerance, &mut value).unwrap();
+        value[0]
+    };
+    for (given, expected) in [(1e-4, 1e-11), (1e-13, 1e-13)] {
+        let mut slave = fmu.instantiate("tolerance", false).unwrap();
+        // SAFETY: live instance.
+        unsafe {
+            assert_eq!((slave.api().fmi2SetupExperiment)(slave.c, 1, given, 0.0, 0, 0.0), FMI2_OK);
+            assert_eq!((slave.api().fmi2EnterInitializationMode)(slave.c), FMI2_OK);
+        }
+        assert_eq!(read(&mut slave), expected);
+        slave.set_real(&tolerance, &[1e-3]).unwrap();
+        assert_eq!(read(&mut slave), 1e-3);
+    }
+}
+
 #[test]
 fn steps_are_checked_against_the_instance_time() {
     let fmu = open("QuarterCar1Dof");

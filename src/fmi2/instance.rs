@@ -97,7 +97,7 @@ impl<M: Model> Snapshot<M> {
             Variable::parameter("solver_tolerance", M::SOLVER_TOLERANCE, |s: &mut Self| &mut s.solver_tolerance)
                 .unit("1")
                 .positive()
-                .describe("Relative tolerance of dopri5 (absolute: 1e-3 times this); a tolerance given to fmi2SetupExperiment replaces it"),
+                .describe("Relative tolerance of dopri5 (absolute: 1e-3 times this); a tighter tolerance given to fmi2SetupExperiment replaces it (a looser one is ignored: set this parameter to loosen)"),
         ]
     }
 
@@ -377,8 +377,14 @@ impl<M: Model> Instance<M> {
             if !(tolerance.is_finite() && tolerance > 0.0) {
                 return Err(format!("tolerance {tolerance} must be > 0"));
             }
+            // A master's tolerance may tighten the model's own, never loosen it: a master that hands
+            // its global default (often 1e-4) to every FMU would otherwise cost Vehicle7Dof, tuned
+            // at 1e-11, most of its accuracy.
+            let tolerance = tolerance.min(self.data.solver_tolerance);
             self.data.solver_tolerance = tolerance;
-            self.event(&format!("solver_tolerance set to {tolerance} (used by solver = dopri5)"));
+            self.event(&format!(
+                "solver_tolerance is {tolerance} (used by solver = dopri5; a master's tolerance only tightens it)"
+            ));
         }
         self.start_time = start;
         self.stop_time = stop;

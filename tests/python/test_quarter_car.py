@@ -184,9 +184,9 @@ def test_dopri5_matches_reference_tightly(request, model, road):
 
 
 def test_dopri5_takes_the_tolerance_of_setup_experiment(request):
-    """The tolerance passed to fmi2SetupExperiment (fmpy's relative_tolerance) replaces
-    solver_tolerance: it reads back as 1e-10, and the bump response meets the dopri5 bound against
-    the scipy reference."""
+    """A tolerance passed to fmi2SetupExperiment (fmpy's relative_tolerance) tighter than the
+    default 1e-6 replaces solver_tolerance: it reads back as 1e-10, and the bump response meets the
+    dopri5 bound against the scipy reference."""
     fmu = fh.fmu_of("QuarterCar2Dof")
     outputs = fh.output_names(fh.model_description(fmu))
     result = fh.simulate(fmu, start_values={"solver": 2}, relative_tolerance=1e-10,

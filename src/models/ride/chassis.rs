@@ -182,7 +182,8 @@ pub struct Chassis<const N: usize, const W: usize> {
     corners: [CornerOutputs; W],
     modes: [Mode; N],
     rotations: (Option<usize>, Option<usize>),
-    mass_inverse: SMatrix<f64, N, N>,
+    /// The diagonal of M⁻¹ (M is diagonal: masses and inertias, no products of inertia).
+    mass_inverse: SVector<f64, N>,
     damping: SMatrix<f64, N, N>,
     stiffness: SMatrix<f64, N, N>,
     road_stiffness: SMatrix<f64, N, W>,
@@ -217,7 +218,7 @@ impl<const N: usize, const W: usize> Default for Chassis<N, W> {
             corners: std::array::from_fn(|_| CornerOutputs::default()),
             modes: [Mode::default(); N],
             rotations: (None, None),
-            mass_inverse: SMatrix::zeros(),
+            mass_inverse: SVector::zeros(),
             damping: SMatrix::zeros(),
             stiffness: SMatrix::zeros(),
             road_stiffness: SMatrix::zeros(),
@@ -363,9 +364,7 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
         for (load, (contact, d)) in self.static_load.iter_mut().zip(&self.contact) {
             *load = -contact.stiffness * d.of(&static_q, &SVector::zeros());
         }
-        self.mass_inverse = dynamic(&m.mass)
-            .try_inverse()
-            .map_or(SMatrix::repeat(f64::NAN), |inverse| SMatrix::from_column_slice(inverse.as_slice()));
+        self.mass_inverse = m.mass.diagonal().map(f64::recip);
         (self.damping, self.stiffness) = (m.damping, m.stiffness);
         (self.road_stiffness, self.road_damping) = (m.road_stiffness, m.road_damping);
         self.roll_direction = rotations.1.map_or(SVector::zeros(), unit::<N>);
@@ -392,18 +391,19 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
         (height, rate)
     }
 
-    /// q'' = M⁻¹ (K_r z_r + C_r z_r' − C q' − K q + f), with f the external roll moment.
+    /// q'' = M⁻¹ (K_r z_r + C_r z_r' − C q' − K q + f), with f the external roll moment; M⁻¹ is
+    /// diagonal, applied entry by entry (the forces' exact left/right cancellation is kept).
     fn accelerations(
         &self,
         q: &SVector<f64, N>,
         v: &SVector<f64, N>,
         (road, road_rate): &(SVector<f64, W>, SVector<f64, W>),
     ) -> SVector<f64, N> {
-        self.mass_inverse
-            * (self.road_stiffness * road + self.road_damping * road_rate
-                - self.damping * v
-                - self.stiffness * q
-                + self.roll_direction * self.roll_moment)
+        let forces = self.road_stiffness * road + self.road_damping * road_rate
+            - self.damping * v
+            - self.stiffness * q
+            + self.roll_direction * self.roll_moment;
+        forces.component_mul(&self.mass_inverse)
     }
 
     fn split(x: &[f64]) -> (SVector<f64, N>, SVector<f64, N>) {
