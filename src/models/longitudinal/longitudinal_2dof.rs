@@ -83,17 +83,13 @@ pub struct Longitudinal2Dof {
     applied_brake_pressure: f64,
 }
 
-/// Every force and torque at one instant.
-struct Balance {
+/// The load, slip, brake and holding at one instant: all but the tire forces, which cost a table
+/// look-up and a tanh and which the event indicators need only while the wheel is at rest.
+struct Conditions {
     /// Fz [N].
     load: f64,
     /// κ [1].
     slip: f64,
-    /// Fx [N].
-    tire: f64,
-    /// F_rr [N], < 0 rolling forward.
-    rolling: f64,
-    drag: f64,
     /// m g sin θ [N].
     grade: f64,
     /// Driver's brake pressure [Pa].
@@ -102,42 +98,73 @@ struct Balance {
     braking: bool,
     /// Applied brake torque T_b [N m].
     brake: f64,
-    /// Wheel torque except the brake [N m].
-    free_torque: f64,
     /// How far the brake and the tire are from failing to hold the vehicle at rest against drive
     /// torque, grade and wind [N m, N]: > 0 exactly when they hold it.
     hold_margin: f64,
     held_at_rest: bool,
 }
 
+/// Every force and torque at one instant.
+struct Balance {
+    conditions: Conditions,
+    /// Fx [N].
+    tire: f64,
+    /// F_rr [N], < 0 rolling forward.
+    rolling: f64,
+    drag: f64,
+    /// Wheel torque except the brake [N m].
+    free_torque: f64,
+}
+
 impl Longitudinal2Dof {
-    fn balance(&self, t: f64, x: &[f64]) -> Balance {
+    fn conditions(&self, t: f64, x: &[f64]) -> Conditions {
         let (v, omega, r) = (x[SPEED], x[WHEEL_SPEED], self.wheel.radius);
         let (sin, cos) = self.road_grade_trig.sin_cos(self.road_grade);
         let load = self.load_share * self.mass * STANDARD_GRAVITY * cos;
         let grade = self.mass * STANDARD_GRAVITY * sin;
-        let slip = self.tire.longitudinal_slip(omega * r, v);
-        let (tire, rolling) = self.tire.longitudinal_forces(load, slip, v, self.friction_scale);
         let commanded_pressure = self.brake_pressure + self.test_brake.at(t);
         let brake = self.abs.torque(x[PRESSURE]) + self.brake_torque;
         // At rest the tire must carry the wind and grade forces; the brake holds the wheel against them.
         let holding_force = self.aero.drag(0.0, self.head_wind) + grade;
         let hold_margin = (self.tire.static_friction_force(load, self.friction_scale) - holding_force.abs())
             .min(brake - (self.drive_torque - r * holding_force).abs());
-        Balance {
+        Conditions {
             load,
-            slip,
-            tire,
-            rolling,
-            drag: self.aero.drag(v, self.head_wind),
+            slip: self.tire.longitudinal_slip(omega * r, v),
             grade,
             commanded_pressure,
             braking: commanded_pressure > 0.0 || self.brake_torque > 0.0,
             brake,
-            free_torque: self.drive_torque - r * tire + r * rolling,
             hold_margin,
             held_at_rest: hold_margin > 0.0,
         }
+    }
+
+    /// Fx and F_rr [N] under `conditions` at vehicle speed `v` [m/s].
+    fn tire_forces(&self, conditions: &Conditions, v: f64) -> (f64, f64) {
+        self.tire.longitudinal_forces(conditions.load, conditions.slip, v, self.friction_scale)
+    }
+
+    /// The forces and torques under `conditions` at vehicle speed `v` [m/s].
+    fn with_forces(&self, conditions: Conditions, v: f64) -> Balance {
+        let (tire, rolling) = self.tire_forces(&conditions, v);
+        Balance {
+            conditions,
+            tire,
+            rolling,
+            drag: self.aero.drag(v, self.head_wind),
+            free_torque: self.free_torque(tire, rolling),
+        }
+    }
+
+    fn balance(&self, t: f64, x: &[f64]) -> Balance {
+        self.with_forces(self.conditions(t, x), x[SPEED])
+    }
+
+    /// Wheel torque except the brake [N m] from the tire force and rolling resistance [N].
+    fn free_torque(&self, tire: f64, rolling: f64) -> f64 {
+        let r = self.wheel.radius;
+        self.drive_torque - r * tire + r * rolling
     }
 
     /// Exactly zero velocities (a start from rest).
@@ -146,7 +173,7 @@ impl Longitudinal2Dof {
     }
 
     fn acceleration(&self, b: &Balance) -> f64 {
-        (b.tire - b.drag - b.grade) / self.mass
+        (b.tire - b.drag - b.conditions.grade) / self.mass
     }
 }
 
@@ -355,42 +382,48 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
     }
 
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
-        let b = self.balance(t, x);
-        let at_rest = self.standstill.holds(Self::at_zero(x), b.held_at_rest);
+        let conditions = self.conditions(t, x);
+        let braking = conditions.braking;
+        let at_rest = self.standstill.holds(Self::at_zero(x), conditions.held_at_rest);
         if at_rest {
             dx[SPEED] = 0.0;
             dx[WHEEL_SPEED] = 0.0;
         } else {
+            let b = self.with_forces(conditions, x[SPEED]);
             dx[SPEED] = self.acceleration(&b);
             dx[WHEEL_SPEED] = self.wheel_brake.spin_acceleration(
                 self.wheel.inertia,
                 x[WHEEL_SPEED],
                 b.free_torque,
-                b.brake,
+                b.conditions.brake,
             );
         }
         (dx[VALVE_LAG], dx[PRESSURE]) = self.abs.rates(x[VALVE_LAG]);
-        dx[TRIP].copy_from_slice(&Standstill::trip_rates(b.braking, at_rest, x[SPEED]));
+        dx[TRIP].copy_from_slice(&Standstill::trip_rates(braking, at_rest, x[SPEED]));
     }
 
     fn event_indicators(&self, t: f64, x: &[f64], z: &mut [f64]) {
-        let b = self.balance(t, x);
-        z[0] = self.abs.limit_indicator(x[VALVE_LAG], x[PRESSURE], b.commanded_pressure);
-        z[1] = self.wheel_brake.indicator(x[WHEEL_SPEED], || (b.free_torque, b.brake));
+        let c = self.conditions(t, x);
+        z[0] = self.abs.limit_indicator(x[VALVE_LAG], x[PRESSURE], c.commanded_pressure);
+        z[1] = self.wheel_brake.indicator(x[WHEEL_SPEED], || {
+            let (tire, rolling) = self.tire_forces(&c, x[SPEED]);
+            (self.free_torque(tire, rolling), c.brake)
+        });
         let speeds = [x[SPEED], x[WHEEL_SPEED] * self.wheel.radius];
-        z[2] = self.standstill.indicator(&speeds, self.tire.low_speed, b.hold_margin);
-        z[3] = if b.braking { 1.0 } else { -1.0 };
-        let tire = self.tire.input(b.load, b.slip, 0.0, x[SPEED], self.friction_scale);
+        z[2] = self.standstill.indicator(&speeds, self.tire.low_speed, c.hold_margin);
+        z[3] = if c.braking { 1.0 } else { -1.0 };
+        let tire = self.tire.input(c.load, c.slip, 0.0, x[SPEED], self.friction_scale);
         z[4..6].copy_from_slice(&self.tire.kink_indicators(&tire));
     }
 
     fn discrete_update(&mut self, t: f64, x: &mut [f64]) {
         let b = self.balance(t, x);
-        self.wheel_brake.update(&mut x[WHEEL_SPEED], b.free_torque, b.brake);
+        let c = &b.conditions;
+        self.wheel_brake.update(&mut x[WHEEL_SPEED], b.free_torque, c.brake);
         let low = self.tire.low_speed;
         let slow =
             Standstill::slow(x[SPEED], low) && Standstill::slow(x[WHEEL_SPEED] * self.wheel.radius, low);
-        if self.standstill.update(slow, b.held_at_rest) {
+        if self.standstill.update(slow, c.held_at_rest) {
             x[SPEED] = 0.0;
             self.wheel_brake.lock(&mut x[WHEEL_SPEED]);
         }
@@ -399,27 +432,28 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
             t,
             braking_slip(slip),
             x[SPEED],
-            b.commanded_pressure,
+            c.commanded_pressure,
             x[VALVE_LAG],
             &mut x[PRESSURE],
         );
-        Standstill::reset_stopping(b.braking, &mut x[TRIP]);
+        Standstill::reset_stopping(c.braking, &mut x[TRIP]);
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {
         let b = self.balance(t, x);
+        let c = &b.conditions;
         // From the states alone (no holding check), so that the outputs feed no input through.
         let at_rest = self.standstill.stopped || Self::at_zero(x);
         self.vehicle_speed = x[SPEED];
         self.wheel_speed = x[WHEEL_SPEED];
-        self.longitudinal_slip = b.slip;
+        self.longitudinal_slip = c.slip;
         self.tire_force = if at_rest { 0.0 } else { b.tire };
-        self.wheel_load = b.load;
+        self.wheel_load = c.load;
         self.rolling_resistance = b.rolling;
         self.aerodynamic_drag = b.drag;
         self.longitudinal_acceleration = if at_rest { 0.0 } else { self.acceleration(&b) };
         self.deceleration = -self.longitudinal_acceleration;
-        self.applied_brake_torque = b.brake;
+        self.applied_brake_torque = c.brake;
         self.applied_brake_pressure = x[PRESSURE].max(0.0);
         self.standstill.record(at_rest, &x[TRIP]);
     }
