@@ -4,15 +4,18 @@
 
 use std::cell::Cell;
 
-/// The last arguments asked for (compared bit for bit) and the value computed from them.
+/// The last arguments asked for (compared bit for bit) and the value computed from them. Two
+/// cells, so that a hit reads the key and copies the value once, and the key is compared in line
+/// (an array `==` of a few words becomes a memcmp call).
 #[derive(Debug, Clone)]
 pub struct Held<const N: usize, V: Copy> {
-    last: Cell<Option<([u64; N], V)>>,
+    key: Cell<Option<[u64; N]>>,
+    value: Cell<Option<V>>,
 }
 
 impl<const N: usize, V: Copy> Default for Held<N, V> {
     fn default() -> Self {
-        Held { last: Cell::new(None) }
+        Held { key: Cell::new(None), value: Cell::new(None) }
     }
 }
 
@@ -20,14 +23,14 @@ impl<const N: usize, V: Copy> Held<N, V> {
     /// `compute(args)`, computed again only when an argument changed.
     pub fn of(&self, args: [f64; N], compute: impl FnOnce([f64; N]) -> V) -> V {
         let key = args.map(f64::to_bits);
-        match self.last.get() {
-            Some((last, value)) if last == key => value,
-            _ => {
-                let value = compute(args);
-                self.last.set(Some((key, value)));
-                value
-            }
+        let same = self.key.get().is_some_and(|last| last.iter().zip(&key).all(|(a, b)| a == b));
+        if let Some(value) = self.value.get().filter(|_| same) {
+            return value;
         }
+        let value = compute(args);
+        self.key.set(Some(key));
+        self.value.set(Some(value));
+        value
     }
 }
 
