@@ -208,6 +208,16 @@ fn inline_real<M>(data: &Snapshot<M>, offset: usize) -> f64 {
     unsafe { std::ptr::from_ref(data).cast::<u8>().add(offset).cast::<f64>().read() }
 }
 
+/// Whether every value is finite, in integer operations that vectorise without a branch: a value
+/// is NaN or infinite exactly when its exponent bits are all ones, and then adding one unit of the
+/// exponent's lowest bit to them carries into the sign bit, which the OR over all values keeps.
+fn all_finite(values: &[f64]) -> bool {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    const EXPONENT_UNIT: u64 = 1 << 52;
+    let carried = values.iter().fold(0, |any, v| any | ((v.to_bits() & EXPONENT) + EXPONENT_UNIT));
+    carried >> 63 == 0
+}
+
 /// A Real value about to be returned at time `t`: a non-finite one is refused, naming the variable.
 fn finite(spec: &VariableSpec, value: f64, t: f64) -> Outcome<f64> {
     if value.is_finite() {
@@ -567,7 +577,7 @@ impl<M: Model> Instance<M> {
             };
         }
         let read = &values[..vrs.len().min(values.len())];
-        if read.iter().fold(true, |all, value| all & value.is_finite()) {
+        if all_finite(read) {
             return Some(Ok(()));
         }
         let first_not_finite = vrs.iter().zip(read).find(|(_, value)| !value.is_finite());
@@ -1017,6 +1027,35 @@ mod tests {
     use super::*;
     use crate::fmi2::types::fmi2CallbackFunctions;
     use crate::model::{Experiment, StateVariable};
+
+    /// The integer test agrees with f64::is_finite at the edges of every class (largest finite,
+    /// smallest subnormal, signed zeros and infinities, NaNs with payloads), alone and among others.
+    #[test]
+    fn all_finite_is_is_finite_over_every_value() {
+        let edges = [
+            0.0,
+            -0.0,
+            f64::MIN_POSITIVE,
+            f64::from_bits(1),
+            -f64::from_bits(1),
+            f64::MAX,
+            f64::MIN,
+            1.5,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+            f64::from_bits(0x7ff0_0000_0000_0001),
+            f64::from_bits(0xfff8_0000_dead_beef),
+        ];
+        assert!(all_finite(&[]));
+        for &v in &edges {
+            assert_eq!(all_finite(&[v]), v.is_finite(), "{v:e} ({:#x})", v.to_bits());
+            let mut many = vec![1.0; 9];
+            many[4] = v;
+            assert_eq!(all_finite(&many), v.is_finite(), "{v:e} among others");
+        }
+    }
 
     /// x' = rate · x from x(0) = 1, and an output `scaled` = scale · x that a large scale overflows
     /// once x > 1; it reports the stiffness its parameter `stiffness` gives.
