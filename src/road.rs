@@ -106,27 +106,38 @@ pub const SEVERAL_WHEELS: TestRoadTexts = TestRoadTexts {
     start: "Time at which the front wheels reach the start of the test road",
 };
 
+/// The times [s] at which a wheel reaches the start and the end of the test road (infinite if it
+/// never does): fixed by the parameters, so a model with several wheels keeps one per wheel.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Passage {
+    reach: f64,
+    end: f64,
+}
+
 impl TestRoad {
-    /// The times [s] at which a wheel `behind` metres behind the front axle reaches the start and
-    /// the end of the test road (infinite if it never does).
-    fn passage(&self, behind: f64) -> (f64, f64) {
+    /// The passage of a wheel `behind` metres behind the front axle.
+    pub fn passage(&self, behind: f64) -> Passage {
         let delay = if behind == 0.0 { 0.0 } else { behind / self.vehicle_speed };
         let reach = self.start + delay;
         let end = match self.shape {
             TestRoadShape::Bump => reach + self.length / self.vehicle_speed,
             _ => f64::INFINITY,
         };
-        (reach, end)
+        Passage { reach, end }
     }
 
     /// Height [m] and rate [m/s] of the test road under a wheel `behind` metres behind the front
     /// axle, at time `t` [s].
+    pub fn at(&self, t: f64, behind: f64) -> (f64, f64) {
+        self.during(t, self.passage(behind))
+    }
+
+    /// Height [m] and rate [m/s] of the test road at time `t` [s] under a wheel of `passage`.
     ///
     /// Which piece of the road applies is decided by comparing `t` with the very times
     /// [`next_breakpoint`](Self::next_breakpoint) reports, so that an integration substep ending or
     /// starting at a kink (and evaluated just inside the substep) always reads its own side.
-    pub fn at(&self, t: f64, behind: f64) -> (f64, f64) {
-        let (reach, end) = self.passage(behind);
+    pub fn during(&self, t: f64, Passage { reach, end }: Passage) -> (f64, f64) {
         if self.shape == TestRoadShape::External || t < reach || t > end {
             return (0.0, 0.0);
         }
@@ -149,7 +160,7 @@ impl TestRoad {
         if self.shape == TestRoadShape::External || self.vehicle_speed <= 0.0 {
             return None;
         }
-        let (reach, end) = self.passage(behind);
+        let Passage { reach, end } = self.passage(behind);
         [reach, end].into_iter().find(|&b| b > t && b.is_finite())
     }
 

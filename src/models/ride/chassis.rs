@@ -20,7 +20,7 @@ use super::axle::{Body, CornerNames};
 use super::corner::Suspension;
 use super::modes::{modes, not_finite, Mode};
 use crate::model::{Lens, StateVariable, Variable};
-use crate::road::{RoadInput, TestRoad, TestRoadTracks, SEVERAL_WHEELS};
+use crate::road::{Passage, RoadInput, TestRoad, TestRoadTracks, SEVERAL_WHEELS};
 use crate::units::STANDARD_GRAVITY;
 use nalgebra::{DMatrix, SMatrix, SVector};
 
@@ -198,9 +198,12 @@ pub struct Chassis<const N: usize, const W: usize> {
     wheel: [Option<usize>; W],
     /// Static load of one wheel [N].
     static_load: [f64; W],
-    /// Distance behind the front axle [m] and lateral position [m] of each station.
+    /// Distance behind the front axle [m] of each station.
     behind: [f64; W],
-    y: [f64; W],
+    /// When each station passes the test road.
+    passages: [Passage; W],
+    /// The share of the test road each station sees (`test_road_tracks` at its lateral position).
+    test_road_gain: [f64; W],
 }
 
 impl<const N: usize, const W: usize> Default for Chassis<N, W> {
@@ -229,7 +232,8 @@ impl<const N: usize, const W: usize> Default for Chassis<N, W> {
             wheel: [None; W],
             static_load: [0.0; W],
             behind: [0.0; W],
-            y: [0.0; W],
+            test_road_gain: [0.0; W],
+            passages: [Passage::default(); W],
         }
     }
 }
@@ -342,7 +346,8 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
             );
             self.body_point[i] = point;
             self.behind[i] = front - s.x;
-            self.y[i] = s.y;
+            self.test_road_gain[i] = self.tracks.gain(s.y);
+            self.passages[i] = self.test_road.passage(self.behind[i]);
         }
         for bar in bars {
             // Roll angle of the axle's suspension: (d_left − d_right) / track.
@@ -377,15 +382,15 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
     /// sine road's sin and cos).
     fn road(&self, t: f64) -> (SVector<f64, W>, SVector<f64, W>) {
         let (mut height, mut rate) = (SVector::zeros(), SVector::zeros());
-        let mut previous: Option<(f64, (f64, f64))> = None;
+        let mut previous: Option<(Passage, (f64, f64))> = None;
         for i in 0..W {
-            let behind = self.behind[i];
+            let passage = self.passages[i];
             let (h, r) = match previous {
-                Some((at, road)) if at == behind => road,
-                _ => self.test_road.at(t, behind),
+                Some((same, road)) if same == passage => road,
+                _ => self.test_road.during(t, passage),
             };
-            previous = Some((behind, (h, r)));
-            let gain = self.tracks.gain(self.y[i]);
+            previous = Some((passage, (h, r)));
+            let gain = self.test_road_gain[i];
             (height[i], rate[i]) = self.roads[i].plus((gain * h, gain * r));
         }
         (height, rate)
@@ -413,7 +418,7 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
     /// The first kink of the test road after `t` under any station that sees it.
     pub fn next_breakpoint(&self, t: f64) -> Option<f64> {
         (0..W)
-            .filter(|&i| self.tracks.gain(self.y[i]) != 0.0)
+            .filter(|&i| self.test_road_gain[i] != 0.0)
             .filter_map(|i| self.test_road.next_breakpoint(t, self.behind[i]))
             .min_by(f64::total_cmp)
     }
