@@ -126,12 +126,6 @@ impl TestRoad {
         Passage { reach, end }
     }
 
-    /// Height [m] and rate [m/s] of the test road under a wheel `behind` metres behind the front
-    /// axle, at time `t` [s].
-    pub fn at(&self, t: f64, behind: f64) -> (f64, f64) {
-        self.during(t, self.passage(behind))
-    }
-
     /// Height [m] and rate [m/s] of the test road at time `t` [s] under a wheel of `passage`.
     ///
     /// Which piece of the road applies is decided by comparing `t` with the very times
@@ -292,14 +286,21 @@ impl RoadInput {
 pub struct WheelRoad {
     pub input: RoadInput,
     pub test: TestRoad,
+    /// When the wheel passes the test road (derived from its parameters by `update`).
+    passage: Passage,
     /// Total road height last reported [m] (output).
     pub total_height: f64,
 }
 
 impl WheelRoad {
+    /// Derives what depends on the test-road parameters alone: call after any of them changed.
+    pub fn update(&mut self) {
+        self.passage = self.test.passage(0.0);
+    }
+
     /// Road height [m] and rate [m/s] under the tire at time `t` [s].
     pub fn at(&self, t: f64) -> (f64, f64) {
-        self.input.plus(self.test.at(t, 0.0))
+        self.input.plus(self.test.during(t, self.passage))
     }
 
     /// The first time after `t` [s] where the test road has a kink or a jump.
@@ -348,15 +349,16 @@ mod tests {
             vehicle_speed: 10.0,
             start: 0.5,
         };
-        let (front, rear) = (road.at(0.6, 0.0), road.at(0.85, 2.5));
+        let at = |t: f64, behind: f64| road.during(t, road.passage(behind));
+        let (front, rear) = (at(0.6, 0.0), at(0.85, 2.5));
         assert!((front.0 - rear.0).abs() < 1e-15 && (front.1 - rear.1).abs() < 1e-12);
         let reach = road.next_breakpoint(0.6, 2.5).unwrap();
         assert!((reach - 0.75).abs() < 1e-15);
-        assert_eq!(road.at(reach.next_down(), 2.5), (0.0, 0.0));
-        assert!(road.at(reach.next_up(), 2.5).1 > 0.07);
+        assert_eq!(at(reach.next_down(), 2.5), (0.0, 0.0));
+        assert!(at(reach.next_up(), 2.5).1 > 0.07);
         let end = road.next_breakpoint(reach, 2.5).unwrap();
-        assert!(road.at(end.next_down(), 2.5).1 < -0.07);
-        assert_eq!(road.at(end.next_up(), 2.5), (0.0, 0.0));
+        assert!(at(end.next_down(), 2.5).1 < -0.07);
+        assert_eq!(at(end.next_up(), 2.5), (0.0, 0.0));
         assert_eq!(road.next_breakpoint(end, 2.5), None);
     }
 

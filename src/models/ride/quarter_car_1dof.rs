@@ -56,6 +56,7 @@ Calculated parameters: the natural frequency sqrt(k/m)/(2 pi) and damping ratio 
     }
 
     fn update_parameters(&mut self) {
+        self.corner.road.update();
         if let Some(mode) = self.body_mode() {
             self.corner.body_mode = mode;
         }

@@ -152,6 +152,7 @@ The road under the tire is the road_height input plus the built-in test road (a 
     }
 
     fn update_parameters(&mut self) {
+        self.corner.road.update();
         if let Some((body, wheel)) = self.modes() {
             (self.corner.body_mode, self.wheel_hop) = (body, wheel);
         }
