@@ -148,13 +148,12 @@ impl TestRoad {
         }
     }
 
-    /// The first time after `t` [s] at which the test road under a wheel `behind` metres behind the
-    /// front axle has a kink or a jump.
-    pub fn next_breakpoint(&self, t: f64, behind: f64) -> Option<f64> {
+    /// The first time after `t` [s] at which the test road under a wheel of `passage` has a kink or
+    /// a jump.
+    pub fn next_breakpoint(&self, t: f64, Passage { reach, end }: Passage) -> Option<f64> {
         if self.shape == TestRoadShape::External || self.vehicle_speed <= 0.0 {
             return None;
         }
-        let Passage { reach, end } = self.passage(behind);
         [reach, end].into_iter().find(|&b| b > t && b.is_finite())
     }
 
@@ -305,7 +304,7 @@ impl WheelRoad {
 
     /// The first time after `t` [s] where the test road has a kink or a jump.
     pub fn next_breakpoint(&self, t: f64) -> Option<f64> {
-        self.test.next_breakpoint(t, 0.0)
+        self.test.next_breakpoint(t, self.passage)
     }
 
     /// The road's inputs, test-road parameters and total-height output, for a model holding it at `outer`.
@@ -349,17 +348,18 @@ mod tests {
             vehicle_speed: 10.0,
             start: 0.5,
         };
-        let at = |t: f64, behind: f64| road.during(t, road.passage(behind));
-        let (front, rear) = (at(0.6, 0.0), at(0.85, 2.5));
+        let rear_wheel = road.passage(2.5);
+        let at = |t: f64, passage: Passage| road.during(t, passage);
+        let (front, rear) = (at(0.6, road.passage(0.0)), at(0.85, rear_wheel));
         assert!((front.0 - rear.0).abs() < 1e-15 && (front.1 - rear.1).abs() < 1e-12);
-        let reach = road.next_breakpoint(0.6, 2.5).unwrap();
+        let reach = road.next_breakpoint(0.6, rear_wheel).unwrap();
         assert!((reach - 0.75).abs() < 1e-15);
-        assert_eq!(at(reach.next_down(), 2.5), (0.0, 0.0));
-        assert!(at(reach.next_up(), 2.5).1 > 0.07);
-        let end = road.next_breakpoint(reach, 2.5).unwrap();
-        assert!(at(end.next_down(), 2.5).1 < -0.07);
-        assert_eq!(at(end.next_up(), 2.5), (0.0, 0.0));
-        assert_eq!(road.next_breakpoint(end, 2.5), None);
+        assert_eq!(at(reach.next_down(), rear_wheel), (0.0, 0.0));
+        assert!(at(reach.next_up(), rear_wheel).1 > 0.07);
+        let end = road.next_breakpoint(reach, rear_wheel).unwrap();
+        assert!(at(end.next_down(), rear_wheel).1 < -0.07);
+        assert_eq!(at(end.next_up(), rear_wheel), (0.0, 0.0));
+        assert_eq!(road.next_breakpoint(end, rear_wheel), None);
     }
 
     #[test]

@@ -198,9 +198,7 @@ pub struct Chassis<const N: usize, const W: usize> {
     wheel: [Option<usize>; W],
     /// Static load of one wheel [N].
     static_load: [f64; W],
-    /// Distance behind the front axle [m] of each station.
-    behind: [f64; W],
-    /// When each station passes the test road.
+    /// When each station passes the test road (its distance behind the front axle over the speed).
     passages: [Passage; W],
     /// The share of the test road each station sees (`test_road_tracks` at its lateral position).
     test_road_gain: [f64; W],
@@ -231,7 +229,6 @@ impl<const N: usize, const W: usize> Default for Chassis<N, W> {
             contact: std::array::from_fn(|_| (Suspension::default(), zero)),
             wheel: [None; W],
             static_load: [0.0; W],
-            behind: [0.0; W],
             test_road_gain: [0.0; W],
             passages: [Passage::default(); W],
         }
@@ -345,9 +342,8 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
                 s.wheels * s.suspension.damping,
             );
             self.body_point[i] = point;
-            self.behind[i] = front - s.x;
             self.test_road_gain[i] = self.tracks.gain(s.y);
-            self.passages[i] = self.test_road.passage(self.behind[i]);
+            self.passages[i] = self.test_road.passage(front - s.x);
         }
         for bar in bars {
             // Roll angle of the axle's suspension: (d_left − d_right) / track.
@@ -419,7 +415,7 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
     pub fn next_breakpoint(&self, t: f64) -> Option<f64> {
         (0..W)
             .filter(|&i| self.test_road_gain[i] != 0.0)
-            .filter_map(|i| self.test_road.next_breakpoint(t, self.behind[i]))
+            .filter_map(|i| self.test_road.next_breakpoint(t, self.passages[i]))
             .min_by(f64::total_cmp)
     }
 
