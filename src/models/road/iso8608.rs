@@ -204,8 +204,11 @@ impl RandomRoad {
     pub fn at(&self, s: f64) -> [(f64, f64); 2] {
         let n = self.nodes.len() - 1;
         let position = s * self.nodes_per_metre;
-        let whole = position as usize;
+        // i64, not usize: its conversions from and to f64 are single instructions on x86_64
+        // (position is ≥ 0; beyond i64 it saturates, and the road repeats anyway).
+        let whole = position as i64;
         let t = position - whole as f64;
+        let whole = whole as usize;
         let j = if whole < n { whole } else { whole % n };
         let (a, b) = (&self.nodes[j], &self.nodes[j + 1]);
         let u = 1.0 - t;

@@ -27,9 +27,11 @@ fmi_enum! {
     }
 }
 
-/// The wheels in output order, front axle first: distance behind the front axle in wheelbases,
-/// track (0 left, 1 right).
-const WHEELS: [(f64, usize); 4] = [(0.0, 0), (0.0, 1), (1.0, 0), (1.0, 1)];
+/// Distance of each axle behind the front axle, in wheelbases.
+const AXLES: [f64; 2] = [0.0, 1.0];
+
+/// The wheels in output order, front axle first: axle (index into [`AXLES`]), track (0 left, 1 right).
+const WHEELS: [(usize, usize); 4] = [(0, 0), (0, 1), (1, 0), (1, 1)];
 
 #[derive(Debug, Clone, Default)]
 pub struct RoadProfile {
@@ -60,13 +62,13 @@ impl RoadProfile {
         ]
     }
 
-    /// How far each wheel is into the profile [m] when the front axle has travelled `distance` [m].
-    /// A wheel within the resolution of a kink (`clock::same_instant` on the distance axis) is put
+    /// How far each axle is into the profile [m] when the front axle has travelled `distance` [m].
+    /// An axle within the resolution of a kink (`clock::same_instant` on the distance axis) is put
     /// just past it in the direction of travel, so that the heights and rates at a kink are the
     /// values that hold after it, however the master's rounding left the travelled distance.
-    fn positions_in_profile(&self, distance: f64) -> [f64; 4] {
+    fn positions_in_profile(&self, distance: f64) -> [f64; 2] {
         let kinks = self.kinks();
-        WHEELS.map(|(behind, _)| {
+        AXLES.map(|behind| {
             let offset = behind * self.wheelbase + self.start;
             let at_kink = kinks.into_iter().flatten().find(|&k| clock::same_instant(distance, offset + k));
             match at_kink {
@@ -77,17 +79,18 @@ impl RoadProfile {
         })
     }
 
-    /// Height [m] and slope [m/m] of each wheel's track at `x[i]` metres into the profile.
-    fn profile_at(&self, x: [f64; 4]) -> [(f64, f64); 4] {
+    /// Height [m] and slope [m/m] of each wheel's track, its axle `axles[a]` metres into the profile.
+    fn profile_at(&self, axles: [f64; 2]) -> [(f64, f64); 4] {
         let shape = |i: usize| {
-            let side = if WHEELS[i].1 == 0 { 1.0 } else { -1.0 };
+            let (axle, track) = WHEELS[i];
+            let (x, side) = (axles[axle], if track == 0 { 1.0 } else { -1.0 });
             match self.profile {
                 Profile::Flat | Profile::Iso8608 => (0.0, 0.0),
-                Profile::Step => step(x[i], self.height),
-                Profile::Bump => half_sine_bump(x[i], self.height, self.length),
-                Profile::Sine => sine_wave(x[i], self.height, self.length),
+                Profile::Step => step(x, self.height),
+                Profile::Bump => half_sine_bump(x, self.height, self.length),
+                Profile::Sine => sine_wave(x, self.height, self.length),
                 Profile::ChassisTwist => {
-                    let (h, slope) = sine_wave(x[i], self.height, self.length);
+                    let (h, slope) = sine_wave(x, self.height, self.length);
                     (side * h, side * slope)
                 }
             }
@@ -95,9 +98,9 @@ impl RoadProfile {
         if self.profile != Profile::Iso8608 {
             return std::array::from_fn(shape);
         }
-        // The wheels of an axle are equally far into the profile: one evaluation gives both tracks.
-        let axles = [x[0], x[2]].map(|s| if s >= 0.0 { self.random.at(s) } else { [(0.0, 0.0); 2] });
-        std::array::from_fn(|i| axles[i / 2][WHEELS[i].1])
+        // One evaluation of the random road gives both tracks of an axle.
+        let tracks = axles.map(|s| if s >= 0.0 { self.random.at(s) } else { [(0.0, 0.0); 2] });
+        WHEELS.map(|(axle, track)| tracks[axle][track])
     }
 }
 
