@@ -160,7 +160,7 @@ Steering: the front road-wheel angle is steer_angle + handwheel_angle/steering_r
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
         let Geometry { sideslip_sin_cos: (sin, cos), curvature, .. } = self.motion(t).geometry;
         let speed = self.vehicle_speed;
-        dx.copy_from_slice(&Path::rates(x[2], speed * cos, speed * sin, speed * curvature));
+        dx.copy_from_slice(&self.path.rates(x[2], speed * cos, speed * sin, speed * curvature));
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {

@@ -3,6 +3,7 @@
 //! initial heading, yaw angle ψ from X to the vehicle x axis, left positive).
 
 use crate::model::{Lens, StateVariable, Variable};
+use std::cell::Cell;
 
 /// Earth-fixed position and yaw angle, the last three states of every handling model.
 #[derive(Debug, Clone, Default)]
@@ -10,6 +11,53 @@ pub struct Path {
     pub position_x: f64,
     pub position_y: f64,
     pub yaw_angle: f64,
+    heading: HeadingTrig,
+}
+
+/// Yaw angles are split into a multiple of 1/GRID rad and a remainder below 1/GRID rad in size.
+const GRID: f64 = 64.0;
+
+/// Largest yaw angle [rad] split that way; beyond it (a vehicle that turned 10⁹ times) libm's
+/// sin_cos is used.
+const SPLIT_LIMIT: f64 = 1e9;
+
+/// sin and cos of the yaw angle without a libm call per evaluation: ψ = k/GRID + δ with k whole
+/// and |δ| < 1/GRID. sin and cos of k/GRID are kept for the last k (the heading changes by much
+/// less than 1/GRID rad over a step), those of δ are their Taylor series, and the angle sum
+/// combines them. A pure function of ψ: the kept values depend on k alone, so results do not
+/// depend on which evaluations came before.
+#[derive(Debug, Clone, Default)]
+struct HeadingTrig {
+    /// k, sin(k/GRID), cos(k/GRID).
+    grid_point: Cell<Option<(i64, f64, f64)>>,
+}
+
+impl HeadingTrig {
+    /// (sin ψ, cos ψ), within an ulp of 1 of libm's.
+    fn sin_cos(&self, angle: f64) -> (f64, f64) {
+        if angle.abs() > SPLIT_LIMIT {
+            return angle.sin_cos();
+        }
+        // NaN splits into k = 0 and δ = NaN, and gives NaN like libm.
+        let k = (angle * GRID) as i64;
+        // Exact: k / GRID holds the bits of ψ above 1/GRID, δ the rest.
+        let grid_angle = k as f64 / GRID;
+        let d = angle - grid_angle;
+        let (sin_k, cos_k) = match self.grid_point.get() {
+            Some((kept, sin, cos)) if kept == k => (sin, cos),
+            _ => {
+                let (sin, cos) = grid_angle.sin_cos();
+                self.grid_point.set(Some((k, sin, cos)));
+                (sin, cos)
+            }
+        };
+        // Taylor series of sin δ and cos δ − 1 to δ⁷ and δ⁶; the rest is below 1e-19 at |δ| < 1/64.
+        let d2 = d * d;
+        let sin_d = d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 - d2 * (1.0 / 5040.0)));
+        let cos_d_minus_1 = d2 * (-0.5 + d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
+        // The angle sum, written as corrections to sin and cos of k/GRID (which they barely change).
+        (sin_k + (cos_k * sin_d + sin_k * cos_d_minus_1), cos_k + (cos_k * cos_d_minus_1 - sin_k * sin_d))
+    }
 }
 
 impl Path {
@@ -31,8 +79,8 @@ impl Path {
 
     /// d/dt (X, Y, ψ) for yaw angle ψ [rad], body velocities u forward and v to the left [m/s] and yaw
     /// rate r [rad/s]: X' = u cos ψ − v sin ψ, Y' = u sin ψ + v cos ψ, ψ' = r.
-    pub fn rates(yaw_angle: f64, forward: f64, lateral: f64, yaw_rate: f64) -> [f64; 3] {
-        let (sin, cos) = yaw_angle.sin_cos();
+    pub fn rates(&self, yaw_angle: f64, forward: f64, lateral: f64, yaw_rate: f64) -> [f64; 3] {
+        let (sin, cos) = self.heading.sin_cos(yaw_angle);
         [forward * cos - lateral * sin, forward * sin + lateral * cos, yaw_rate]
     }
 
@@ -58,5 +106,42 @@ impl Path {
                 .describe("Heading: yaw angle from the earth-fixed X axis to the vehicle x axis, left positive (not wrapped)"),
         ];
         variables.into_iter().map(|v| v.lift(outer.clone())).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against libm's sin_cos over ±20 turns, at the grid points, one ulp either side of them and
+    /// between them: within one ulp of 1 (2.2e-16; measured 1.1e-16), about libm's own error.
+    #[test]
+    fn heading_sin_cos_is_libms_to_two_ulps() {
+        let trig = HeadingTrig::default();
+        let mut angles: Vec<f64> = (-8000..=8000).map(|k| k as f64 / GRID).collect();
+        angles.extend(angles.clone().iter().flat_map(|&a| [a.next_down(), a.next_up()]));
+        angles.extend((0..200_000).map(|i| -125.0 + i as f64 * 1.25e-3 + 3.1e-7));
+        let mut worst: f64 = 0.0;
+        for angle in angles {
+            let ((sin, cos), (libm_sin, libm_cos)) = (trig.sin_cos(angle), angle.sin_cos());
+            worst = worst.max((sin - libm_sin).abs()).max((cos - libm_cos).abs());
+        }
+        assert!(worst <= f64::EPSILON, "largest difference {worst:e}");
+    }
+
+    /// A pure function of the angle: the same bits whatever was evaluated before (the kept grid
+    /// point differs), so a restored FMU state replays bit for bit.
+    #[test]
+    fn heading_sin_cos_does_not_depend_on_what_came_before() {
+        for angle in [0.3, -2.7, 100.015625, 1e-300, 0.0] {
+            let fresh = HeadingTrig::default().sin_cos(angle);
+            let after_other = HeadingTrig::default();
+            after_other.sin_cos(-angle + 5.0);
+            assert_eq!(after_other.sin_cos(angle), fresh, "{angle}");
+            assert_eq!(after_other.sin_cos(angle), fresh, "{angle}, kept");
+        }
+        let trig = HeadingTrig::default();
+        assert!(trig.sin_cos(f64::NAN).0.is_nan() && trig.sin_cos(f64::INFINITY).1.is_nan());
+        assert_eq!(trig.sin_cos(1e12), 1e12f64.sin_cos());
     }
 }

@@ -432,7 +432,7 @@ impl SingleTrack {
 
     /// Rates of the path states [X, Y, ψ] for lateral velocity `vy` and yaw rate `r`.
     pub fn path_rates(&self, path: &[f64], vy: f64, r: f64) -> [f64; 3] {
-        Path::rates(path[2], self.speed.current(), vy, r)
+        self.path.rates(path[2], self.speed.current(), vy, r)
     }
 
     /// Checks that involve several parameters.

@@ -879,7 +879,7 @@ Built-in manoeuvre: a step steer (test_steer, the handling models' steering) at 
                 );
             }
         }
-        dx[PATH].copy_from_slice(&Path::rates(x[PATH.start + 2], vx, vy, r));
+        dx[PATH].copy_from_slice(&self.path.rates(x[PATH.start + 2], vx, vy, r));
         dx[TRIP].copy_from_slice(&Standstill::trip_rates(self.braking(t), held, vx.hypot(vy)));
     }
 
