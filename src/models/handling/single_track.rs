@@ -26,6 +26,7 @@ use super::path::Path;
 use super::steering::Steering;
 use crate::fmi_enum;
 use crate::model::{Lens, StateVariable, Variable};
+use crate::models::held::Held;
 use crate::models::ranges::{Within, CORNERING_STIFFNESS, INERTIA, LENGTH, MASS, MAX_SPEED};
 use crate::tire::{iso_slip_angle, Dugoff, MagicFormula, TireInput, TireModel, TireModelKind};
 use crate::units::STANDARD_GRAVITY;
@@ -194,13 +195,16 @@ pub struct Disturbance {
     pub side_force_coefficient_slope: f64,
     /// l_w [m]: where Y_w acts (centre of pressure), ahead of the CG.
     pub side_wind_distance: f64,
+    /// β_w for the wind speed and forward speed of the step (both held over it).
+    aerodynamic_yaw_angle: Held<2, f64>,
 }
 
 impl Disturbance {
     /// Aerodynamic side force Y_w [N] at forward speed `speed` [m/s].
     pub fn wind_force(&self, speed: f64) -> f64 {
         let v_w = self.side_wind_speed;
-        let aerodynamic_yaw_angle = v_w.atan2(speed);
+        let aerodynamic_yaw_angle =
+            self.aerodynamic_yaw_angle.of([v_w, speed], |[v_w, speed]| v_w.atan2(speed));
         0.5 * self.air_density
             * self.reference_area
             * (speed * speed + v_w * v_w)
