@@ -11,13 +11,14 @@ pub struct Path {
     pub position_x: f64,
     pub position_y: f64,
     pub yaw_angle: f64,
+    /// What `rates` keeps to compute sin and cos of the yaw angle (a cache, not model state).
     heading: HeadingTrig,
 }
 
 /// Yaw angles are split into a multiple of 1/GRID rad and a remainder below 1/GRID rad in size.
 const GRID: f64 = 64.0;
 
-/// Largest yaw angle [rad] split that way; beyond it (a vehicle that turned 10⁹ times) libm's
+/// Largest yaw angle [rad] split that way; beyond it (about 1.6·10⁸ turns) libm's
 /// sin_cos is used.
 const SPLIT_LIMIT: f64 = 1e9;
 
@@ -116,7 +117,7 @@ mod tests {
     /// Against libm's sin_cos over ±20 turns, at the grid points, one ulp either side of them and
     /// between them: within one ulp of 1 (2.2e-16; measured 1.1e-16), about libm's own error.
     #[test]
-    fn heading_sin_cos_is_libms_to_two_ulps() {
+    fn heading_sin_cos_is_libms_to_an_ulp() {
         let trig = HeadingTrig::default();
         let mut angles: Vec<f64> = (-8000..=8000).map(|k| k as f64 / GRID).collect();
         angles.extend(angles.clone().iter().flat_map(|&a| [a.next_down(), a.next_up()]));
