@@ -349,16 +349,16 @@ mod tests {
             start: 0.5,
         };
         let rear_wheel = road.passage(2.5);
-        let at = |t: f64, passage: Passage| road.during(t, passage);
-        let (front, rear) = (at(0.6, road.passage(0.0)), at(0.85, rear_wheel));
+        let at = |t: f64| road.during(t, rear_wheel);
+        let (front, rear) = (road.during(0.6, road.passage(0.0)), at(0.85));
         assert!((front.0 - rear.0).abs() < 1e-15 && (front.1 - rear.1).abs() < 1e-12);
         let reach = road.next_breakpoint(0.6, rear_wheel).unwrap();
         assert!((reach - 0.75).abs() < 1e-15);
-        assert_eq!(at(reach.next_down(), rear_wheel), (0.0, 0.0));
-        assert!(at(reach.next_up(), rear_wheel).1 > 0.07);
+        assert_eq!(at(reach.next_down()), (0.0, 0.0));
+        assert!(at(reach.next_up()).1 > 0.07);
         let end = road.next_breakpoint(reach, rear_wheel).unwrap();
-        assert!(at(end.next_down(), rear_wheel).1 < -0.07);
-        assert_eq!(at(end.next_up(), rear_wheel), (0.0, 0.0));
+        assert!(at(end.next_down()).1 < -0.07);
+        assert_eq!(at(end.next_up()), (0.0, 0.0));
         assert_eq!(road.next_breakpoint(end, rear_wheel), None);
     }
 

@@ -3,7 +3,7 @@
 //! initial heading, yaw angle ψ from X to the vehicle x axis, left positive).
 
 use crate::model::{Lens, StateVariable, Variable};
-use std::cell::Cell;
+use crate::models::held::HeldSinCos;
 
 /// Earth-fixed position and yaw angle, the last three states of every handling model.
 #[derive(Debug, Clone, Default)]
@@ -29,8 +29,8 @@ const SPLIT_LIMIT: f64 = 1e9;
 /// depend on which evaluations came before.
 #[derive(Debug, Clone, Default)]
 struct HeadingTrig {
-    /// k, sin(k/GRID), cos(k/GRID).
-    grid_point: Cell<Option<(i64, f64, f64)>>,
+    /// sin and cos of the last k/GRID.
+    grid_point: HeldSinCos,
 }
 
 impl HeadingTrig {
@@ -44,14 +44,7 @@ impl HeadingTrig {
         // Exact: k / GRID holds the bits of ψ above 1/GRID, δ the rest.
         let grid_angle = k as f64 / GRID;
         let d = angle - grid_angle;
-        let (sin_k, cos_k) = match self.grid_point.get() {
-            Some((kept, sin, cos)) if kept == k => (sin, cos),
-            _ => {
-                let (sin, cos) = grid_angle.sin_cos();
-                self.grid_point.set(Some((k, sin, cos)));
-                (sin, cos)
-            }
-        };
+        let (sin_k, cos_k) = self.grid_point.sin_cos(grid_angle);
         // Taylor series of sin δ and cos δ − 1 to δ⁷ and δ⁶; the rest is below 1e-19 at |δ| < 1/64.
         let d2 = d * d;
         let sin_d = d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 - d2 * (1.0 / 5040.0)));
