@@ -12,6 +12,9 @@ pub struct ModelInfo<M> {
     pub access: Vec<crate::model::Access<Snapshot<M>>>,
     /// Where fmi2GetReal finds each variable (index = value reference).
     pub real_slots: Vec<RealSlot>,
+    /// The byte offset of each [`RealSlot::Inline`] variable in the snapshot, [`NOT_INLINE`] for
+    /// every other (index = value reference): the one word per value fmi2GetReal's loop looks at.
+    pub inline_offsets: Vec<u32>,
     pub guid: Guid,
 }
 
@@ -47,8 +50,10 @@ impl<M: Model> ModelInfo<M> {
             variables: specs,
         };
         let guid = guid(&interface);
-        let mut info = ModelInfo { interface, access, real_slots: Vec::new(), guid };
+        let mut info =
+            ModelInfo { interface, access, real_slots: Vec::new(), inline_offsets: Vec::new(), guid };
         info.real_slots = real_slots(&info);
+        info.inline_offsets = info.real_slots.iter().map(|slot| slot.inline_offset()).collect();
         info
     }
 }
@@ -67,6 +72,22 @@ pub enum RealSlot {
     Accessor,
     /// Not a Real.
     NotReal,
+}
+
+/// [`ModelInfo::inline_offsets`] of a variable that is not [`RealSlot::Inline`].
+pub const NOT_INLINE: u32 = u32::MAX;
+
+impl RealSlot {
+    /// The offset as [`ModelInfo::inline_offsets`] holds it.
+    fn inline_offset(self) -> u32 {
+        match self {
+            // A snapshot is far smaller than 4 GiB: every offset fits, below the marker.
+            RealSlot::Inline(offset) => {
+                u32::try_from(offset).ok().filter(|&o| o != NOT_INLINE).unwrap_or(NOT_INLINE)
+            }
+            _ => NOT_INLINE,
+        }
+    }
 }
 
 /// The [`RealSlot`] of every variable, found by applying each accessor to a probe snapshot.

@@ -5,7 +5,7 @@
 //! integration (a non-finite state) moves the instance into the Error phase, from which fmi2Reset or
 //! fmi2SetFMUstate recover.
 
-use super::info::RealSlot;
+use super::info::{RealSlot, NOT_INLINE};
 use super::logger::{Category, Logger};
 use super::ModelInfo;
 use crate::clock::{self, Clock};
@@ -208,13 +208,18 @@ fn inline_real<M>(data: &Snapshot<M>, offset: usize) -> f64 {
     unsafe { std::ptr::from_ref(data).cast::<u8>().add(offset).cast::<f64>().read() }
 }
 
-/// Whether every value is finite, in integer operations that vectorise without a branch: a value
-/// is NaN or infinite exactly when its exponent bits are all ones, and then adding one unit of the
-/// exponent's lowest bit to them carries into the sign bit, which the OR over all values keeps.
-fn all_finite(values: &[f64]) -> bool {
+/// A word whose sign bit is set exactly when `value` is not finite, so that the OR of the words
+/// of many values tells whether all are finite without a branch per value: a value is NaN or
+/// infinite exactly when its exponent bits are all ones, and then adding one unit of the
+/// exponent's lowest bit to them carries into the sign bit.
+fn finite_carry(value: f64) -> u64 {
     const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
     const EXPONENT_UNIT: u64 = 1 << 52;
-    let carried = values.iter().fold(0, |any, v| any | ((v.to_bits() & EXPONENT) + EXPONENT_UNIT));
+    (value.to_bits() & EXPONENT) + EXPONENT_UNIT
+}
+
+/// Whether the OR of [`finite_carry`] over some values says they are all finite.
+fn finite_carries(carried: u64) -> bool {
     carried >> 63 == 0
 }
 
@@ -563,25 +568,47 @@ impl<M: Model> Instance<M> {
         vrs: &[u32],
         values: &mut [f64],
     ) -> Option<Outcome> {
+        let mut carried = 0;
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let index = vr as usize;
-            *value = match info.real_slots.get(index) {
-                Some(&RealSlot::Inline(offset)) => inline_real(data, offset),
-                Some(&RealSlot::State(i)) => data.x[i],
-                Some(RealSlot::Derivative) if !derivatives_fresh => return None,
-                Some(RealSlot::Derivative | RealSlot::Accessor) => match info.access.get(index) {
-                    Some(Access::Real(field)) => *field(data),
-                    _ => return Some(Self::real_refusal(info, vr, None, data.time)),
-                },
-                _ => return Some(Self::real_refusal(info, vr, None, data.time)),
+            let offset = info.inline_offsets.get(vr as usize).copied().unwrap_or(NOT_INLINE);
+            *value = if offset == NOT_INLINE {
+                match Self::real_elsewhere(info, data, derivatives_fresh, vr) {
+                    Ok(read) => read,
+                    Err(stop) => return stop,
+                }
+            } else {
+                inline_real(data, offset as usize)
             };
+            carried |= finite_carry(*value);
         }
-        let read = &values[..vrs.len().min(values.len())];
-        if all_finite(read) {
+        if finite_carries(carried) {
             return Some(Ok(()));
         }
+        let read = &values[..vrs.len().min(values.len())];
         let first_not_finite = vrs.iter().zip(read).find(|(_, value)| !value.is_finite());
         first_not_finite.map(|(&vr, &value)| Self::real_refusal(info, vr, Some(value), data.time))
+    }
+
+    /// A Real that is not an inline field of the snapshot: a state, a derivative or a computed
+    /// accessor. Err is what [`Self::read_reals`] returns instead: None while the derivatives are
+    /// stale, else the refusal of a variable that is not a Real.
+    #[cold]
+    fn real_elsewhere(
+        info: &ModelInfo<M>,
+        data: &mut Snapshot<M>,
+        derivatives_fresh: bool,
+        vr: u32,
+    ) -> Result<f64, Option<Outcome>> {
+        let index = vr as usize;
+        match info.real_slots.get(index) {
+            Some(&RealSlot::State(i)) => Ok(data.x[i]),
+            Some(RealSlot::Derivative) if !derivatives_fresh => Err(None),
+            Some(RealSlot::Derivative | RealSlot::Accessor) => match info.access.get(index) {
+                Some(Access::Real(field)) => Ok(*field(data)),
+                _ => Err(Some(Self::real_refusal(info, vr, None, data.time))),
+            },
+            _ => Err(Some(Self::real_refusal(info, vr, None, data.time))),
+        }
     }
 
     /// Why fmi2GetReal cannot return variable `vr`, whose value is `read` if it is a Real.
@@ -1032,6 +1059,8 @@ mod tests {
     /// smallest subnormal, signed zeros and infinities, NaNs with payloads), alone and among others.
     #[test]
     fn all_finite_is_is_finite_over_every_value() {
+        let all_finite =
+            |values: &[f64]| finite_carries(values.iter().fold(0, |any, &v| any | finite_carry(v)));
         let edges = [
             0.0,
             -0.0,
