@@ -203,8 +203,12 @@ impl Disturbance {
     /// Aerodynamic side force Y_w [N] at forward speed `speed` [m/s].
     pub fn wind_force(&self, speed: f64) -> f64 {
         let v_w = self.side_wind_speed;
-        let aerodynamic_yaw_angle =
-            self.aerodynamic_yaw_angle.of([v_w, speed], |[v_w, speed]| v_w.atan2(speed));
+        // Without wind atan2(v_w, V ≥ 0) is v_w itself (±0), and the test is cheaper than the memo's.
+        let aerodynamic_yaw_angle = if v_w == 0.0 {
+            v_w
+        } else {
+            self.aerodynamic_yaw_angle.of([v_w, speed], |[v_w, speed]| v_w.atan2(speed))
+        };
         0.5 * self.air_density
             * self.reference_area
             * (speed * speed + v_w * v_w)
@@ -288,6 +292,10 @@ pub struct SingleTrack {
     pub friction_coefficient: f64,
     /// The library tires of the front and rear axle (derived from the parameters; None: linear).
     pub tires: [Option<TireModelKind>; 2],
+    /// Static axle loads [front, rear] [N] and the axles' shares l_r/L, l_f/L [1] of a force at the
+    /// CG (derived from the parameters).
+    static_loads: [f64; 2],
+    axle_shares: [f64; 2],
     pub speed: Speed,
     pub steering: Steering,
     pub disturbance: Disturbance,
@@ -340,9 +348,12 @@ impl SingleTrack {
 
     /// Static axle loads [front, rear] [N] of the total mass: m g l_r/L and m g l_f/L.
     pub fn static_axle_loads(&self) -> [f64; 2] {
-        let weight = self.mass * STANDARD_GRAVITY;
-        let wheelbase = self.wheelbase();
-        [weight * self.cg_to_rear_axle / wheelbase, weight * self.cg_to_front_axle / wheelbase]
+        self.static_loads
+    }
+
+    /// The shares [front, rear] [1] of a force at the CG that the axles carry: l_r/L and l_f/L.
+    pub fn axle_shares(&self) -> [f64; 2] {
+        self.axle_shares
     }
 
     /// Each axle's static load shared equally by its two tires.
@@ -350,9 +361,15 @@ impl SingleTrack {
         self.static_axle_loads().map(|axle| [0.5 * axle; 2])
     }
 
-    /// Builds the library tires from the parameters (call after any parameter change).
+    /// Derives the static loads and builds the library tires from the parameters (call after any
+    /// parameter change).
     pub fn update_tires(&mut self) {
-        let loads = self.static_axle_loads();
+        let weight = self.mass * STANDARD_GRAVITY;
+        let wheelbase = self.wheelbase();
+        self.static_loads =
+            [weight * self.cg_to_rear_axle / wheelbase, weight * self.cg_to_front_axle / wheelbase];
+        self.axle_shares = [self.cg_to_rear_axle / wheelbase, self.cg_to_front_axle / wheelbase];
+        let loads = self.static_loads;
         let stiffness = [self.front_cornering_stiffness, self.rear_cornering_stiffness];
         self.tires = [0, 1].map(|axle| library_tire(self.tire_model, stiffness[axle], 0.5 * loads[axle]));
     }

@@ -198,8 +198,8 @@ impl YawRoll3Dof {
 
     /// Tire loads for roll angle `phi` [rad], roll rate `p` [rad/s] and yaw rate `r` [rad/s].
     fn tire_loads(&self, phi: f64, p: f64, r: f64) -> TireLoads {
-        let (m, lf, lr) = (self.vehicle.mass, self.vehicle.cg_to_front_axle, self.vehicle.cg_to_rear_axle);
-        let wheelbase = lf + lr;
+        let m = self.vehicle.mass;
+        let [front_share, rear_share] = self.vehicle.axle_shares();
         let steady_lateral_acceleration = self.vehicle.speed.current() * r;
         let static_loads = self.vehicle.static_axle_loads();
         let transfer = |axle: &RollAxle, lateral_force_share: f64| {
@@ -209,8 +209,8 @@ impl YawRoll3Dof {
                 * steady_lateral_acceleration;
             -(axle.roll_stiffness * phi + axle.roll_damping * p + geometric) / axle.track
         };
-        let front = transfer(&self.front, lr / wheelbase);
-        let rear = transfer(&self.rear, lf / wheelbase);
+        let front = transfer(&self.front, front_share);
+        let rear = transfer(&self.rear, rear_share);
         let split = |axle_load: f64, transfer: f64| {
             [(0.5 * axle_load + transfer).max(0.0), (0.5 * axle_load - transfer).max(0.0)]
         };
