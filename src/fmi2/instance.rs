@@ -862,14 +862,11 @@ impl<M: Model> Instance<M> {
             let next = self.stiff_substep_end(t, next);
             let discrete = clock::same_instant(next, breakpoint);
             if next <= t {
-                return self.fail_at(t, format!("the substep at t = {t} s does not advance the time"));
+                return self.stalled(t);
             }
             visited += 1.0;
             if visited > MAX_SUBSTEPS_PER_STEP {
-                return self.fail_at(
-                    t,
-                    format!("more than {MAX_SUBSTEPS_PER_STEP:e} substeps and breakpoints in one fmi2DoStep"),
-                );
+                return self.too_many_substeps(t);
             }
             let locate = located < MAX_STATE_EVENTS_PER_SUBSTEP;
             let crossing = if M::STATES > 0 { self.integrate_substep(t, next, locate)? } else { None };
@@ -879,15 +876,10 @@ impl<M: Model> Instance<M> {
             if let Some(at) = crossing.filter(|&at| !clock::same_instant(at, next)) {
                 located += 1;
                 if located == MAX_STATE_EVENTS_PER_SUBSTEP {
-                    self.logger.log(
-                        Category::Warning,
-                        &format!(
-                            "{located} state events between {t} s and {next} s (chattering): the discrete logic runs at {next} s for the rest of this substep"
-                        ),
-                    );
+                    self.chattering(t, next);
                 }
                 self.discrete_logic(at, false);
-                self.event_with(|| format!("state event at t = {at} s"));
+                self.state_event(at);
                 t = at;
                 continue;
             }
@@ -898,6 +890,40 @@ impl<M: Model> Instance<M> {
             t = next;
         }
         Ok(())
+    }
+
+    // The messages of `integrate`, out of line: their formatting would otherwise be set up before
+    // its loop on every step.
+
+    #[cold]
+    #[inline(never)]
+    fn stalled(&mut self, t: f64) -> Outcome {
+        self.fail_at(t, format!("the substep at t = {t} s does not advance the time"))
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn too_many_substeps(&mut self, t: f64) -> Outcome {
+        self.fail_at(
+            t,
+            format!("more than {MAX_SUBSTEPS_PER_STEP:e} substeps and breakpoints in one fmi2DoStep"),
+        )
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn chattering(&self, t: f64, next: f64) {
+        self.logger.log(
+            Category::Warning,
+            &format!(
+                "{MAX_STATE_EVENTS_PER_SUBSTEP} state events between {t} s and {next} s (chattering): the discrete logic runs at {next} s for the rest of this substep"
+            ),
+        );
+    }
+
+    #[inline(never)]
+    fn state_event(&self, at: f64) {
+        self.event_with(|| format!("state event at t = {at} s"));
     }
 
     /// The end of an RK4 substep from `t` towards `next` that resolves the model's stiffness at `t`.
