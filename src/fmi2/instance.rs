@@ -955,6 +955,7 @@ impl<M: Model> Instance<M> {
 
     /// Error-controlled Dormand–Prince trials over one substep, starting with the whole substep, so
     /// that the result depends only on the FMU state; each accepted trial is checked for a crossing.
+    #[inline(never)]
     fn dopri5_substep(&mut self, start: f64, end: f64, locate: bool) -> Outcome<Option<f64>> {
         let mut t = start;
         let mut dt = end - start;
@@ -1010,11 +1011,17 @@ impl<M: Model> Instance<M> {
     /// After a substep from `t` to `t_next`: a non-finite state is an error (the state before the
     /// substep is kept).
     fn check_finite(&mut self, t: f64, t_next: f64) -> Outcome {
-        if let Some(i) = self.data.x[..M::STATES].iter().position(|v| !v.is_finite()) {
-            self.data.x.copy_from_slice(&self.x_before_substep);
-            return self.fail_at(t, format!("state {i} became non-finite before t = {t_next} s"));
+        match self.data.x[..M::STATES].iter().position(|v| !v.is_finite()) {
+            Some(i) => self.state_not_finite(i, t, t_next),
+            None => Ok(()),
         }
-        Ok(())
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn state_not_finite(&mut self, i: usize, t: f64, t_next: f64) -> Outcome {
+        self.data.x.copy_from_slice(&self.x_before_substep);
+        self.fail_at(t, format!("state {i} became non-finite before t = {t_next} s"))
     }
 
     /// Stops a failed integration at `t` with the state there: the Error phase, from which
