@@ -81,7 +81,8 @@ impl RealSlot {
     /// The offset as [`ModelInfo::inline_offsets`] holds it.
     fn inline_offset(self) -> u32 {
         match self {
-            // A snapshot is far smaller than 4 GiB: every offset fits, below the marker.
+            // A snapshot is far smaller than 4 GiB: every offset fits, below the marker (one that
+            // did not would be read through `real_slots`).
             RealSlot::Inline(offset) => {
                 u32::try_from(offset).ok().filter(|&o| o != NOT_INLINE).unwrap_or(NOT_INLINE)
             }

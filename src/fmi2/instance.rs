@@ -589,7 +589,7 @@ impl<M: Model> Instance<M> {
         first_not_finite.map(|(&vr, &value)| Self::real_refusal(info, vr, Some(value), data.time))
     }
 
-    /// A Real that is not an inline field of the snapshot: a state, a derivative or a computed
+    /// A Real that [`ModelInfo::inline_offsets`] does not place: a state, a derivative or a computed
     /// accessor. Err is what [`Self::read_reals`] returns instead: None while the derivatives are
     /// stale, else the refusal of a variable that is not a Real.
     #[cold]
@@ -601,6 +601,8 @@ impl<M: Model> Instance<M> {
     ) -> Result<f64, Option<Outcome>> {
         let index = vr as usize;
         match info.real_slots.get(index) {
+            // Only an offset beyond u32, which no snapshot reaches, leaves the inline table.
+            Some(&RealSlot::Inline(offset)) => Ok(inline_real(data, offset)),
             Some(&RealSlot::State(i)) => Ok(data.x[i]),
             Some(RealSlot::Derivative) if !derivatives_fresh => Err(None),
             Some(RealSlot::Derivative | RealSlot::Accessor) => match info.access.get(index) {
