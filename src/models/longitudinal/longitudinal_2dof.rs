@@ -117,6 +117,10 @@ struct Balance {
 }
 
 impl Longitudinal2Dof {
+    /// Evaluated about 14 times per step (stages, indicators, event location): inlined, which the
+    /// compiler would not do, since each call's register moves cost about a quarter of its body
+    /// (7 450 -> 6 993 instructions per step, measured).
+    #[inline(always)]
     fn conditions(&self, t: f64, x: &[f64]) -> Conditions {
         let (v, omega, r) = (x[SPEED], x[WHEEL_SPEED], self.wheel.radius);
         let (sin, cos) = self.road_grade_trig.sin_cos(self.road_grade);
