@@ -9,9 +9,7 @@
 //! Axle forces, slip angles (ISO sign) and disturbances are those of [`SingleTrack`].
 
 use super::path::Path;
-use super::single_track::{
-    SingleTrack, SteadyState, VehicleDefaults, LATERAL_MOTION_DEPENDENCIES, LATERAL_MOTION_STATES,
-};
+use super::single_track::{SingleTrack, VehicleDefaults, LATERAL_MOTION_DEPENDENCIES, LATERAL_MOTION_STATES};
 use crate::model::{Experiment, Model, Reads, StateVariable, Variable};
 use crate::models::join_states;
 
@@ -65,8 +63,7 @@ Calculated parameters (steady-state handling, reference sheet 4.3; they follow v
     }
 
     fn update_parameters(&mut self) {
-        self.vehicle.steady_state = SteadyState::of(&self.vehicle);
-        self.vehicle.update_tires();
+        self.vehicle.update_derived();
     }
 
     fn next_breakpoint(&self, t: f64) -> Option<f64> {

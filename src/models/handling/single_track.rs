@@ -361,9 +361,10 @@ impl SingleTrack {
         self.static_axle_loads().map(|axle| [0.5 * axle; 2])
     }
 
-    /// Derives the static loads and builds the library tires from the parameters (call after any
-    /// parameter change).
-    pub fn update_tires(&mut self) {
+    /// Everything the single track derives from its parameters: the steady-state characteristics,
+    /// the static loads and axle shares, and the library tires (call after any parameter change).
+    pub fn update_derived(&mut self) {
+        self.steady_state = SteadyState::of(self);
         let weight = self.mass * STANDARD_GRAVITY;
         let wheelbase = self.wheelbase();
         self.static_loads =

@@ -22,8 +22,7 @@
 
 use super::path::Path;
 use super::single_track::{
-    PlanarForces, SingleTrack, SteadyState, TireLoads, VehicleDefaults, LATERAL_MOTION_DEPENDENCIES,
-    LATERAL_MOTION_STATES,
+    PlanarForces, SingleTrack, TireLoads, VehicleDefaults, LATERAL_MOTION_DEPENDENCIES, LATERAL_MOTION_STATES,
 };
 use crate::model::{Experiment, Lens, Model, Reads, StateVariable, Variable};
 use crate::models::join_states;
@@ -365,8 +364,7 @@ Steering, speed and disturbances as in Bicycle2Dof: the default experiment is th
     }
 
     fn update_parameters(&mut self) {
-        self.vehicle.steady_state = SteadyState::of(&self.vehicle);
-        self.vehicle.update_tires();
+        self.vehicle.update_derived();
         (self.sprung_mass, self.roll_arm) = self.roll_geometry();
         let roll_stiffness = self.front.roll_stiffness + self.rear.roll_stiffness;
         let (ms, h) = (self.sprung_mass, self.roll_arm);
