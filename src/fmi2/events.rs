@@ -85,15 +85,17 @@ impl<M: Model> Instance<M> {
         crossed(&self.indicators, &self.indicators_now)
     }
 
-    /// Runs the discrete logic at `t` if inputs set since the last step changed an indicator's sign;
-    /// otherwise the indicators just evaluated become the reference.
-    pub(super) fn input_event(&mut self, t: f64) {
-        if self.indicators_crossed(t.next_up()) {
+    /// Runs the discrete logic at `t` if inputs set since the last step changed an indicator's sign,
+    /// and says whether it did; otherwise the indicators just evaluated become the reference.
+    pub(super) fn input_event(&mut self, t: f64) -> bool {
+        let crossed = self.indicators_crossed(t.next_up());
+        if crossed {
             self.discrete_logic(t, false);
             self.event_with(|| format!("state event at t = {t} s from changed inputs"));
         } else {
             std::mem::swap(&mut self.indicators, &mut self.indicators_now);
         }
+        crossed
     }
 
     /// After an accepted step from `start` (state `x_before_substep`) to `end` (state `data.x`),

@@ -7,6 +7,7 @@
 
 use super::info::{RealSlot, NOT_INLINE};
 use super::logger::{Category, Logger};
+use super::steady::TickRun;
 use super::ModelInfo;
 use crate::clock::{self, Clock};
 use crate::model::{Access, Causality, Model, Value, Variability, Variable, VariableSpec};
@@ -166,9 +167,9 @@ pub type Outcome<T = ()> = Result<T, String>;
 /// `Model::next_breakpoint(after)` gave `answer`: the first breakpoint later than `after`. The same
 /// answer holds for every later query time before it, as long as the model data is unchanged.
 #[derive(Debug, Clone, Copy)]
-struct BreakpointMemo {
-    after: f64,
-    answer: Option<f64>,
+pub(super) struct BreakpointMemo {
+    pub(super) after: f64,
+    pub(super) answer: Option<f64>,
 }
 
 impl BreakpointMemo {
@@ -177,11 +178,14 @@ impl BreakpointMemo {
     }
 }
 
-/// `Instance::snap` gave `instant` for `time`; `instant` is its own snap.
+/// `Instance::snap` gave `instant` for `time`; `instant` is its own snap. Unless it is a model
+/// breakpoint (or the model has no states), `count` is the number of the last tick of the substep
+/// clock at or before it (`Clock::count`).
 #[derive(Debug, Clone, Copy)]
-struct SnapMemo {
-    time: f64,
-    instant: f64,
+pub(super) struct SnapMemo {
+    pub(super) time: f64,
+    pub(super) instant: f64,
+    pub(super) count: Option<i64>,
 }
 
 /// The result of a step that did not fail: fmi2OK or fmi2Discard (stop time reached).
@@ -256,7 +260,7 @@ pub struct Instance<M: Model> {
     breakpoints: Cell<Option<BreakpointMemo>>,
     /// The last answer of `snap`, reused until the model data changes: fmi2DoStep snaps the end of
     /// the step, and the outputs read after it are evaluated at that same instant.
-    snapped: Cell<Option<SnapMemo>>,
+    pub(super) snapped: Cell<Option<SnapMemo>>,
     /// `data.dx` holds the derivatives at the current state.
     derivatives_valid: bool,
     pub(super) rk4: Rk4,
@@ -352,6 +356,16 @@ impl<M: Model> Instance<M> {
         let answer = self.data.model.next_breakpoint(after);
         self.breakpoints.set(Some(BreakpointMemo { after, answer }));
         answer
+    }
+
+    /// The last answer of `Model::next_breakpoint`, if the model data is unchanged since.
+    pub(super) fn breakpoint_memo(&self) -> Option<BreakpointMemo> {
+        self.breakpoints.get()
+    }
+
+    /// The stop time of fmi2SetupExperiment, if one was given.
+    pub(super) fn stop_time(&self) -> Option<f64> {
+        self.stop_time
     }
 
     pub fn set_fatal(&mut self) {
@@ -721,6 +735,36 @@ impl<M: Model> Instance<M> {
 
     pub fn do_step(&mut self, current: f64, h: f64) -> Outcome<StepResult> {
         self.require_co_simulation(&[Phase::StepComplete])?;
+        let start = self.data.time;
+        let steady = self.steady_step(current, h);
+        let (end, result, at_breakpoint) = match steady {
+            Some((snap, _)) => {
+                self.snapped.set(Some(snap));
+                (snap.instant, StepResult::Complete, false)
+            }
+            None => self.step_end(current, h)?,
+        };
+        let input_event = self.input_event(start);
+        if at_breakpoint {
+            self.data.model.sample_inputs(start);
+            self.data_changed();
+        }
+        let run = steady.filter(|_| !input_event).map(|(_, run)| run);
+        self.integrate(start, end, run)?;
+        self.data.time = end;
+        self.data.last_successful_time = end;
+        if result == StepResult::Discard {
+            self.data.terminated = true;
+            self.data.phase = Phase::StepFailed;
+            self.logger
+                .log(Category::Warning, &format!("stop time {end} reached inside the step; stopped there"));
+        }
+        Ok(result)
+    }
+
+    /// The end of a step from `current` over `h` that is not steady, how it ends, and whether its
+    /// start is a model breakpoint; Err if the step cannot be taken.
+    fn step_end(&self, current: f64, h: f64) -> Outcome<(f64, StepResult, bool)> {
         if !(h.is_finite() && h > 0.0) {
             return Err(format!("communicationStepSize {h} must be > 0"));
         }
@@ -741,21 +785,7 @@ impl<M: Model> Instance<M> {
             _ => (self.snap(current + h), StepResult::Complete),
         };
         self.check_step_bounds(start, end, h)?;
-        self.input_event(start);
-        if at_breakpoint {
-            self.data.model.sample_inputs(start);
-            self.data_changed();
-        }
-        self.integrate(start, end)?;
-        self.data.time = end;
-        self.data.last_successful_time = end;
-        if result == StepResult::Discard {
-            self.data.terminated = true;
-            self.data.phase = Phase::StepFailed;
-            self.logger
-                .log(Category::Warning, &format!("stop time {end} reached inside the step; stopped there"));
-        }
-        Ok(result)
+        Ok((end, result, at_breakpoint))
     }
 
     /// The clock on which substeps end and discrete logic runs: ticks at k * solver_max_step.
@@ -770,27 +800,29 @@ impl<M: Model> Instance<M> {
         if let Some(memo) = self.snapped.get().filter(|memo| t == memo.time || t == memo.instant) {
             return memo.instant;
         }
-        let instant = self.snap_afresh(t);
-        self.snapped.set(Some(SnapMemo { time: t, instant }));
+        let (instant, count) = self.snap_afresh(t);
+        self.snapped.set(Some(SnapMemo { time: t, instant, count }));
         instant
     }
 
-    fn snap_afresh(&self, t: f64) -> f64 {
+    /// The snap of `t`, and the count of the substep clock there if it is no breakpoint.
+    fn snap_afresh(&self, t: f64) -> (f64, Option<i64>) {
         // The one breakpoint that can be the same instant as `t` or as a tick that is.
         let breakpoint = self.breakpoint_near(t);
         let breakpoint_same_as = |instant: f64| breakpoint.filter(|&b| clock::same_instant(b, instant));
         if let Some(b) = breakpoint_same_as(t) {
-            return b;
+            return (b, None);
         }
         if M::STATES == 0 {
-            return t;
+            return (t, None);
         }
         let clock = self.substep_clock();
-        let tick = clock.tick(clock.count(t));
+        let count = clock.count(t);
+        let tick = clock.tick(count);
         if !clock::same_instant(t, tick) {
-            return t;
+            return (t, Some(count));
         }
-        breakpoint_same_as(tick).unwrap_or(tick)
+        breakpoint_same_as(tick).map_or((tick, Some(count)), |b| (b, None))
     }
 
     /// Whether `t` is a model breakpoint.
@@ -846,7 +878,8 @@ impl<M: Model> Instance<M> {
     /// model breakpoint, every sign change of an event indicator and at `end`; the model's discrete
     /// logic runs at the breakpoints and sign changes.
     /// Models without continuous states skip the ticks and only visit their breakpoints.
-    fn integrate(&mut self, start: f64, end: f64) -> Outcome {
+    /// A steady step passes its substep ends in `run`: they hold until the discrete logic runs.
+    fn integrate(&mut self, start: f64, end: f64, mut run: Option<TickRun>) -> Outcome {
         self.states_changed();
         let clock = self.substep_clock();
         let mut t = start;
@@ -854,15 +887,23 @@ impl<M: Model> Instance<M> {
         // State events located in the substep that ends at `substep_end`.
         let (mut substep_end, mut located) = (f64::NAN, 0);
         while t < end {
-            let tick = if M::STATES > 0 { clock.next_after(t) } else { f64::INFINITY };
-            let breakpoint = self.next_breakpoint(t);
+            // On a run no breakpoint lies before the end: infinity gives the same substep.
+            let planned = run.as_mut().and_then(|run| run.tick_after::<M>(t, &clock));
+            let (tick, breakpoint) = match planned {
+                Some(tick) => (tick, f64::INFINITY),
+                None => {
+                    let tick = if M::STATES > 0 { clock.next_after(t) } else { f64::INFINITY };
+                    (tick, self.next_breakpoint(t))
+                }
+            };
             let instant = tick.min(breakpoint);
-            let next = if clock::same_instant(instant, end) || instant > end { end } else { instant };
+            let next = if instant >= end || clock::same_instant(instant, end) { end } else { instant };
             if next != substep_end {
                 (substep_end, located) = (next, 0);
             }
             let next = self.stiff_substep_end(t, next);
-            let discrete = clock::same_instant(next, breakpoint);
+            // (No time is the same instant as infinity, "no breakpoint": asked first, as the cheaper.)
+            let discrete = breakpoint != f64::INFINITY && clock::same_instant(next, breakpoint);
             if next <= t {
                 return self.stalled(t);
             }
@@ -882,12 +923,13 @@ impl<M: Model> Instance<M> {
                 }
                 self.discrete_logic(at, false);
                 self.state_event(at);
-                t = at;
+                (t, run) = (at, None);
                 continue;
             }
             // A crossing within the resolution of `next` is `next` (the state differs by < 1e-12 s).
             if discrete || crossing.is_some() {
                 self.discrete_logic(next, discrete && next < end);
+                run = None;
             }
             t = next;
         }
@@ -1129,7 +1171,9 @@ mod tests {
         stiffness: f64,
         scale: f64,
         scaled: f64,
-        /// Calls of discrete_update: the model has no breakpoints and no event indicators.
+        /// A breakpoint [s] if positive.
+        breakpoint: f64,
+        /// Calls of discrete_update: at the breakpoint (the model has no event indicators).
         discrete_updates: i32,
     }
 
@@ -1147,6 +1191,7 @@ mod tests {
                 Variable::parameter("rate", 1.0, |m: &mut Growth| &mut m.rate),
                 Variable::parameter("stiffness", 0.0, |m: &mut Growth| &mut m.stiffness),
                 Variable::parameter("scale", 1.0, |m: &mut Growth| &mut m.scale),
+                Variable::parameter("breakpoint", 0.0, |m: &mut Growth| &mut m.breakpoint),
                 Variable::output("scaled", |m: &mut Growth| &mut m.scaled),
                 Variable::local("discrete_updates", |m: &mut Growth| &mut m.discrete_updates),
             ]
@@ -1164,6 +1209,10 @@ mod tests {
             Some(self.stiffness)
         }
 
+        fn next_breakpoint(&self, t: f64) -> Option<f64> {
+            (self.breakpoint > t).then_some(self.breakpoint)
+        }
+
         fn outputs(&mut self, _t: f64, x: &[f64]) {
             self.scaled = self.scale * x[0];
         }
@@ -1178,6 +1227,13 @@ mod tests {
     }
 
     fn initialized_with(parameters: &[(&str, f64)]) -> (Instance<Growth>, impl Fn(&str) -> u32) {
+        initialized_until(parameters, None)
+    }
+
+    fn initialized_until(
+        parameters: &[(&str, f64)],
+        stop: Option<f64>,
+    ) -> (Instance<Growth>, impl Fn(&str) -> u32) {
         let info = Arc::new(ModelInfo::<Growth>::new());
         let names: Vec<&'static str> = info.interface.variables.iter().map(|v| v.name).collect();
         let reference = move |name: &str| names.iter().position(|n| *n == name).unwrap() as u32;
@@ -1193,7 +1249,7 @@ mod tests {
         for &(name, value) in parameters {
             instance.set(&[reference(name)], "Real", |_| Value::Real(value)).unwrap();
         }
-        instance.setup_experiment(None, 0.0, None).unwrap();
+        instance.setup_experiment(None, 0.0, stop).unwrap();
         instance.enter_initialization_mode().unwrap();
         instance.exit_initialization_mode().unwrap();
         (instance, reference)
@@ -1230,6 +1286,51 @@ mod tests {
         let solver = vr("solver");
         let error = instance.get_real(&[solver], &mut values[..1]).unwrap_err();
         assert!(error.contains("not a Real"), "{error}");
+    }
+
+    /// The steady path (`steady.rs`) reaches the same times, states, discrete updates and step
+    /// results as the general path, bit for bit, for steps that are whole multiples of
+    /// solver_max_step (1 ms), below it and in between, from communication points that are
+    /// multiples of the step or accumulated sums of it (ulps off), across a breakpoint off the
+    /// substep clock and up to a stop time inside a step. The general path is the reference: the
+    /// memos the steady path needs are forgotten before each of its steps. The steady path must be
+    /// taken for most steps where the step is a multiple of the clock's period or below it.
+    #[test]
+    fn steady_steps_are_the_general_steps() {
+        let parameters = [("breakpoint", 0.0505), ("solver_max_step", 1e-3)];
+        for (h, accumulated, mostly_steady) in [
+            (1e-3, false, true),
+            (1e-3, true, true),
+            (1e-2, false, true),
+            (1e-2, true, true),
+            (3e-4, false, true),
+            (1.5e-3, false, false),
+            (0.03, false, false),
+        ] {
+            let (mut steady, _) = initialized_until(&parameters, Some(0.2));
+            let (mut general, _) = initialized_until(&parameters, Some(0.2));
+            let (mut current, mut steps, mut taken) = (0.0, 0u32, 0u32);
+            loop {
+                taken += u32::from(steady.steady_step(current, h).is_some());
+                general.data_changed();
+                let result = steady.do_step(current, h);
+                assert_eq!(result, general.do_step(current, h), "h = {h} at {current}");
+                let (a, b) = (&steady.data, &general.data);
+                assert_eq!(
+                    (a.time.to_bits(), a.x[0].to_bits()),
+                    (b.time.to_bits(), b.x[0].to_bits()),
+                    "h = {h}"
+                );
+                assert_eq!(a.model.discrete_updates, b.model.discrete_updates, "h = {h} at {current}");
+                steps += 1;
+                if result != Ok(StepResult::Complete) {
+                    break;
+                }
+                current = if accumulated { current + h } else { f64::from(steps) * h };
+            }
+            assert_eq!(steady.data.model.discrete_updates, 1, "h = {h}: the breakpoint");
+            assert!(!mostly_steady || 2 * taken > steps, "h = {h}: {taken} of {steps} steps steady");
+        }
     }
 
     /// Without a breakpoint ahead ("none" is an infinite time) no substep end is a discrete instant.

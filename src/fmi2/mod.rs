@@ -7,6 +7,7 @@ pub mod instance;
 pub mod logger;
 pub mod model_exchange;
 pub mod serial;
+mod steady;
 mod structure;
 pub mod types;
 
