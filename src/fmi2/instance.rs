@@ -881,6 +881,10 @@ impl<M: Model> Instance<M> {
     /// A steady step passes its substep ends in `run`: they hold until the discrete logic runs.
     fn integrate(&mut self, start: f64, end: f64, mut run: Option<TickRun>) -> Outcome {
         self.states_changed();
+        if M::STATES == 0 && run.is_some() {
+            // Without states and with no breakpoint before the end, nothing happens until then.
+            return Ok(());
+        }
         let clock = self.substep_clock();
         let mut t = start;
         let mut visited = 0.0;
