@@ -42,6 +42,9 @@ struct RollAxle {
     roll_damping: f64,
     /// t [m].
     track: f64,
+    /// Derived: h_rc (m share − m_u) + h_u m_u [kg m], the load-transfer moment per unit of
+    /// lateral acceleration through the roll centre and the unsprung mass.
+    geometric_transfer: f64,
     /// ΔF_z [N] (output).
     load_transfer: f64,
     /// F_z left, right [N] (outputs).
@@ -164,9 +167,26 @@ pub struct YawRoll3Dof {
     sprung_mass: f64,
     roll_arm: f64,
     roll_gradient: f64,
+    /// Derived from the parameters at each change, for the equations of motion.
+    roll: RollCoefficients,
     roll_angle: f64,
     roll_rate: f64,
     roll_acceleration: f64,
+}
+
+/// The parameter groups of the roll equations [SI], derived once per parameter change.
+#[derive(Debug, Clone, Default)]
+struct RollCoefficients {
+    /// m_s g h − k_φ [N m/rad], k_φ of both axles: the roll moment per roll angle.
+    restoring: f64,
+    /// c_φ of both axles [N m s/rad].
+    damping: f64,
+    /// m_s h [kg m], the coupling of lateral and roll motion.
+    coupling: f64,
+    /// J = I_xs + m_s h² [kg m²].
+    inertia: f64,
+    /// m J − (m_s h)², the determinant of the coupled mass matrix.
+    determinant: f64,
 }
 
 /// Accelerations at one instant.
@@ -190,26 +210,38 @@ impl YawRoll3Dof {
         &mut self.vehicle
     }
 
-    /// J = I_xs + m_s h² [kg m²].
-    fn roll_inertia_about_axis(&self) -> f64 {
-        self.roll_inertia + self.sprung_mass * self.roll_arm * self.roll_arm
+    /// The roll equations' parameter groups and each axle's geometric load transfer, from the
+    /// sprung mass and roll arm.
+    fn update_roll_coefficients(&mut self) {
+        let (m, ms, h) = (self.vehicle.mass, self.sprung_mass, self.roll_arm);
+        let roll_stiffness = self.front.roll_stiffness + self.rear.roll_stiffness;
+        let inertia = self.roll_inertia + ms * h * h;
+        self.roll = RollCoefficients {
+            restoring: ms * STANDARD_GRAVITY * h - roll_stiffness,
+            damping: self.front.roll_damping + self.rear.roll_damping,
+            coupling: ms * h,
+            inertia,
+            determinant: m * inertia - (ms * h) * (ms * h),
+        };
+        let [front_share, rear_share] = self.vehicle.axle_shares();
+        let unsprung_height = self.unsprung_mass_height;
+        for (axle, share) in [(&mut self.front, front_share), (&mut self.rear, rear_share)] {
+            let force_through_roll_center = share * m - axle.unsprung_mass;
+            axle.geometric_transfer =
+                axle.roll_center_height * force_through_roll_center + unsprung_height * axle.unsprung_mass;
+        }
     }
 
     /// Tire loads for roll angle `phi` [rad], roll rate `p` [rad/s] and yaw rate `r` [rad/s].
     fn tire_loads(&self, phi: f64, p: f64, r: f64) -> TireLoads {
-        let m = self.vehicle.mass;
-        let [front_share, rear_share] = self.vehicle.axle_shares();
         let steady_lateral_acceleration = self.vehicle.speed.current() * r;
         let static_loads = self.vehicle.static_axle_loads();
-        let transfer = |axle: &RollAxle, lateral_force_share: f64| {
-            let force_through_roll_center = lateral_force_share * m - axle.unsprung_mass;
-            let geometric = (axle.roll_center_height * force_through_roll_center
-                + self.unsprung_mass_height * axle.unsprung_mass)
-                * steady_lateral_acceleration;
+        let transfer = |axle: &RollAxle| {
+            let geometric = axle.geometric_transfer * steady_lateral_acceleration;
             -(axle.roll_stiffness * phi + axle.roll_damping * p + geometric) / axle.track
         };
-        let front = transfer(&self.front, front_share);
-        let rear = transfer(&self.rear, rear_share);
+        let front = transfer(&self.front);
+        let rear = transfer(&self.rear);
         let split = |axle_load: f64, transfer: f64| {
             [(0.5 * axle_load + transfer).max(0.0), (0.5 * axle_load - transfer).max(0.0)]
         };
@@ -221,16 +253,12 @@ impl YawRoll3Dof {
         let (vy, r, phi, p) = (x[0], x[1], x[2], x[3]);
         let loads = self.tire_loads(phi, p, r);
         let f = self.vehicle.forces(t, vy, r, &loads);
-        let (m, ms, h) = (self.vehicle.mass, self.sprung_mass, self.roll_arm);
-        let roll_stiffness = self.front.roll_stiffness + self.rear.roll_stiffness;
-        let roll_damping = self.front.roll_damping + self.rear.roll_damping;
-        let roll_moment = (ms * STANDARD_GRAVITY * h - roll_stiffness) * phi - roll_damping * p;
-        let j = self.roll_inertia_about_axis();
-        let det = m * j - (ms * h) * (ms * h);
+        let (m, c) = (self.vehicle.mass, &self.roll);
+        let roll_moment = c.restoring * phi - c.damping * p;
         let a = Accelerations {
-            lateral: (f.lateral * j + ms * h * roll_moment) / det,
+            lateral: (f.lateral * c.inertia + c.coupling * roll_moment) / c.determinant,
             yaw: f.yaw_moment / self.vehicle.yaw_inertia,
-            roll: (m * roll_moment + ms * h * f.lateral) / det,
+            roll: (m * roll_moment + c.coupling * f.lateral) / c.determinant,
         };
         (a, f, loads)
     }
@@ -366,6 +394,7 @@ Steering, speed and disturbances as in Bicycle2Dof: the default experiment is th
     fn update_parameters(&mut self) {
         self.vehicle.update_derived();
         (self.sprung_mass, self.roll_arm) = self.roll_geometry();
+        self.update_roll_coefficients();
         let roll_stiffness = self.front.roll_stiffness + self.rear.roll_stiffness;
         let (ms, h) = (self.sprung_mass, self.roll_arm);
         self.roll_gradient = ms * h / (roll_stiffness - ms * STANDARD_GRAVITY * h);
