@@ -1234,11 +1234,11 @@ mod tests {
         initialized_until(parameters, None)
     }
 
-    fn initialized_until(
+    fn initialized_until<T: Model>(
         parameters: &[(&str, f64)],
         stop: Option<f64>,
-    ) -> (Instance<Growth>, impl Fn(&str) -> u32) {
-        let info = Arc::new(ModelInfo::<Growth>::new());
+    ) -> (Instance<T>, impl Fn(&str) -> u32) {
+        let info = Arc::new(ModelInfo::<T>::new());
         let names: Vec<&'static str> = info.interface.variables.iter().map(|v| v.name).collect();
         let reference = move |name: &str| names.iter().position(|n| *n == name).unwrap() as u32;
         let callbacks = fmi2CallbackFunctions {
@@ -1248,7 +1248,7 @@ mod tests {
             step_finished: None,
             component_environment: std::ptr::null_mut(),
         };
-        let logger = Logger::new(&callbacks, c"growth".into(), false);
+        let logger = Logger::new(&callbacks, c"test".into(), false);
         let mut instance = Instance::new(info, Kind::CoSimulation, logger, None);
         for &(name, value) in parameters {
             instance.set(&[reference(name)], "Real", |_| Value::Real(value)).unwrap();
@@ -1292,49 +1292,125 @@ mod tests {
         assert!(error.contains("not a Real"), "{error}");
     }
 
-    /// The steady path (`steady.rs`) reaches the same times, states, discrete updates and step
-    /// results as the general path, bit for bit, for steps that are whole multiples of
-    /// solver_max_step (1 ms), below it and in between, from communication points that are
-    /// multiples of the step or accumulated sums of it (ulps off), across a breakpoint off the
-    /// substep clock and up to a stop time inside a step. The general path is the reference: the
-    /// memos the steady path needs are forgotten before each of its steps. The steady path must be
-    /// taken for most steps where the step is a multiple of the clock's period or below it.
-    #[test]
-    fn steady_steps_are_the_general_steps() {
-        let parameters = [("breakpoint", 0.0505), ("solver_max_step", 1e-3)];
-        for (h, accumulated, mostly_steady) in [
-            (1e-3, false, true),
-            (1e-3, true, true),
-            (1e-2, false, true),
-            (1e-2, true, true),
-            (3e-4, false, true),
-            (1.5e-3, false, false),
-            (0.03, false, false),
-        ] {
-            let (mut steady, _) = initialized_until(&parameters, Some(0.2));
-            let (mut general, _) = initialized_until(&parameters, Some(0.2));
+    /// A model without states whose discrete logic runs at `breakpoint` (if positive); its output
+    /// `evaluated_at` is the time its outputs were evaluated at.
+    #[derive(Debug, Clone, Default)]
+    struct Sampled {
+        breakpoint: f64,
+        evaluated_at: f64,
+        discrete_updates: i32,
+    }
+
+    impl Model for Sampled {
+        const IDENTIFIER: &'static str = "Sampled";
+        const DESCRIPTION: &'static str = "discrete logic at a breakpoint";
+        const DOCUMENTATION: &'static str = "";
+        const PARAMETER_SOURCE: &'static str = "";
+        const STATES: usize = 0;
+        const STATE_VARIABLES: &'static [StateVariable] = &[];
+        const EXPERIMENT: Experiment = Experiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 };
+
+        fn variables() -> Vec<Variable<Self>> {
+            vec![
+                Variable::parameter("breakpoint", 0.0, |m: &mut Sampled| &mut m.breakpoint),
+                Variable::output("evaluated_at", |m: &mut Sampled| &mut m.evaluated_at),
+                Variable::local("discrete_updates", |m: &mut Sampled| &mut m.discrete_updates),
+            ]
+        }
+
+        fn derivatives(&self, _t: f64, _x: &[f64], _dx: &mut [f64]) {}
+
+        fn next_breakpoint(&self, t: f64) -> Option<f64> {
+            (self.breakpoint > t).then_some(self.breakpoint)
+        }
+
+        fn outputs(&mut self, t: f64, _x: &[f64]) {
+            self.evaluated_at = t;
+        }
+
+        fn discrete_update(&mut self, _t: f64, _x: &mut [f64]) {
+            self.discrete_updates += 1;
+        }
+    }
+
+    /// Steps of `h` from 0 (communication points multiples of h, or `accumulated` sums of it, ulps
+    /// off) until the stop time 0.2 s, through the steady path and through the general path, which
+    /// is the reference: the memos the steady path needs are forgotten before each of its steps.
+    /// Times, states, the output `output` as read after each step, the discrete updates (`updates`)
+    /// and the step results must agree bit for bit, the discrete logic must run once (at the
+    /// model's breakpoint, 50.5 ms, off the substep clock), and where `mostly_steady` the steady
+    /// path must be taken for most steps.
+    fn assert_steady_steps_are_general<T: Model>(
+        parameters: &[(&str, f64)],
+        output: &str,
+        updates: fn(&T) -> i32,
+        cases: &[(f64, bool, bool)],
+    ) {
+        for &(h, accumulated, mostly_steady) in cases {
+            let (mut steady, vr) = initialized_until::<T>(parameters, Some(0.2));
+            let (mut general, _) = initialized_until::<T>(parameters, Some(0.2));
             let (mut current, mut steps, mut taken) = (0.0, 0u32, 0u32);
             loop {
                 taken += u32::from(steady.steady_step(current, h).is_some());
                 general.data_changed();
                 let result = steady.do_step(current, h);
                 assert_eq!(result, general.do_step(current, h), "h = {h} at {current}");
-                let (a, b) = (&steady.data, &general.data);
-                assert_eq!(
-                    (a.time.to_bits(), a.x[0].to_bits()),
-                    (b.time.to_bits(), b.x[0].to_bits()),
-                    "h = {h}"
-                );
-                assert_eq!(a.model.discrete_updates, b.model.discrete_updates, "h = {h} at {current}");
+                let bits = |instance: &mut Instance<T>| {
+                    let mut read = [0.0];
+                    instance.get_real(&[vr(output)], &mut read).unwrap();
+                    let data = &instance.data;
+                    (
+                        data.time.to_bits(),
+                        data.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                        read[0].to_bits(),
+                    )
+                };
+                assert_eq!(bits(&mut steady), bits(&mut general), "h = {h} at {current}");
+                let (a, b) = (updates(&steady.data.model), updates(&general.data.model));
+                assert_eq!(a, b, "h = {h} at {current}");
                 steps += 1;
                 if result != Ok(StepResult::Complete) {
                     break;
                 }
                 current = if accumulated { current + h } else { f64::from(steps) * h };
             }
-            assert_eq!(steady.data.model.discrete_updates, 1, "h = {h}: the breakpoint");
+            assert_eq!(updates(&steady.data.model), 1, "h = {h}: the breakpoint");
             assert!(!mostly_steady || 2 * taken > steps, "h = {h}: {taken} of {steps} steps steady");
         }
+    }
+
+    /// The steady path (`steady.rs`) is the general path for a model with states, for steps that
+    /// are whole multiples of solver_max_step (1 ms), below it and in between; it must be taken
+    /// for most steps where the step is a multiple of the clock's period or below it.
+    #[test]
+    fn steady_steps_are_the_general_steps() {
+        assert_steady_steps_are_general::<Growth>(
+            &[("breakpoint", 0.0505), ("solver_max_step", 1e-3)],
+            "scaled",
+            |m| m.discrete_updates,
+            &[
+                (1e-3, false, true),
+                (1e-3, true, true),
+                (1e-2, false, true),
+                (1e-2, true, true),
+                (3e-4, false, true),
+                (1.5e-3, false, false),
+                (0.03, false, false),
+            ],
+        );
+    }
+
+    /// The same for a model without states, which has no substep clock: every step away from the
+    /// breakpoint and the stop time is steady, and skips the substep loop.
+    #[test]
+    fn steady_steps_without_states_are_the_general_steps() {
+        let cases = [1e-3, 3e-4, 1.5e-3, 1e-2, 0.03].map(|h| [(h, false, true), (h, true, true)]);
+        assert_steady_steps_are_general::<Sampled>(
+            &[("breakpoint", 0.0505)],
+            "evaluated_at",
+            |m| m.discrete_updates,
+            cases.as_flattened(),
+        );
     }
 
     /// Without a breakpoint ahead ("none" is an infinite time) no substep end is a discrete instant.

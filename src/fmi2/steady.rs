@@ -35,7 +35,7 @@ impl<M: Model> Instance<M> {
     /// would remember, `instant` is the end) and its substep ends.
     pub(super) fn steady_step(&self, current: f64, h: f64) -> Option<(SnapMemo, TickRun)> {
         let start = self.data.time;
-        // Same instant: within the general path's tolerance for the communication point.
+        // The same instant: stricter than the general path's tolerance for the communication point.
         let from_start = current == start || clock::same_instant(current, start);
         if !(from_start && h > 0.0 && h.is_finite() && start >= 0.0) {
             return None;
