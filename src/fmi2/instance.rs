@@ -167,9 +167,9 @@ pub type Outcome<T = ()> = Result<T, String>;
 /// `Model::next_breakpoint(after)` gave `answer`: the first breakpoint later than `after`. The same
 /// answer holds for every later query time before it, as long as the model data is unchanged.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct BreakpointMemo {
-    pub(super) after: f64,
-    pub(super) answer: Option<f64>,
+struct BreakpointMemo {
+    after: f64,
+    answer: Option<f64>,
 }
 
 impl BreakpointMemo {
@@ -178,14 +178,20 @@ impl BreakpointMemo {
     }
 }
 
-/// `Instance::snap` gave `instant` for `time`; `instant` is its own snap. Unless it is a model
-/// breakpoint (or the model has no states), `count` is the number of the last tick of the substep
-/// clock at or before it (`Clock::count`).
+/// `Instance::snap` gave `instant` for `time`; `instant` is its own snap.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct SnapMemo {
     pub(super) time: f64,
     pub(super) instant: f64,
-    pub(super) count: Option<i64>,
+}
+
+/// `count` is `Clock::count(time)` for the substep clock of `period`: the number of the last tick at
+/// or before `time`. A pure function of the two, so it holds whatever else changes.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct ClockCount {
+    pub(super) time: f64,
+    pub(super) period: f64,
+    pub(super) count: i64,
 }
 
 /// The result of a step that did not fail: fmi2OK or fmi2Discard (stop time reached).
@@ -261,6 +267,9 @@ pub struct Instance<M: Model> {
     /// The last answer of `snap`, reused until the model data changes: fmi2DoStep snaps the end of
     /// the step, and the outputs read after it are evaluated at that same instant.
     pub(super) snapped: Cell<Option<SnapMemo>>,
+    /// The clock's count at the last snapped instant that is no breakpoint, for the next steady step
+    /// (`steady.rs`); unlike the memos above it survives inputs set between steps.
+    pub(super) counted: Cell<Option<ClockCount>>,
     /// `data.dx` holds the derivatives at the current state.
     derivatives_valid: bool,
     pub(super) rk4: Rk4,
@@ -317,6 +326,7 @@ impl<M: Model> Instance<M> {
             outputs_valid: false,
             breakpoints: Cell::new(None),
             snapped: Cell::new(None),
+            counted: Cell::new(None),
             derivatives_valid: false,
             rk4: Rk4::new(M::STATES),
             dopri5: Dopri5::new(M::STATES),
@@ -349,18 +359,13 @@ impl<M: Model> Instance<M> {
     }
 
     /// `Model::next_breakpoint(after)`, answered from the last query while the model is unchanged.
-    fn model_breakpoint(&self, after: f64) -> Option<f64> {
+    pub(super) fn model_breakpoint(&self, after: f64) -> Option<f64> {
         if let Some(answer) = self.breakpoints.get().and_then(|memo| memo.answers(after)) {
             return answer;
         }
         let answer = self.data.model.next_breakpoint(after);
         self.breakpoints.set(Some(BreakpointMemo { after, answer }));
         answer
-    }
-
-    /// The last answer of `Model::next_breakpoint`, if the model data is unchanged since.
-    pub(super) fn breakpoint_memo(&self) -> Option<BreakpointMemo> {
-        self.breakpoints.get()
     }
 
     /// The stop time of fmi2SetupExperiment, if one was given.
@@ -738,8 +743,11 @@ impl<M: Model> Instance<M> {
         let start = self.data.time;
         let steady = self.steady_step(current, h);
         let (end, result, at_breakpoint) = match steady {
-            Some((snap, _)) => {
+            Some((snap, count, _)) => {
                 self.snapped.set(Some(snap));
+                if M::STATES > 0 {
+                    self.counted.set(Some(count));
+                }
                 (snap.instant, StepResult::Complete, false)
             }
             None => self.step_end(current, h)?,
@@ -749,7 +757,7 @@ impl<M: Model> Instance<M> {
             self.data.model.sample_inputs(start);
             self.data_changed();
         }
-        let run = steady.filter(|_| !input_event).map(|(_, run)| run);
+        let run = steady.filter(|_| !input_event).map(|(_, _, run)| run);
         self.integrate(start, end, run)?;
         self.data.time = end;
         self.data.last_successful_time = end;
@@ -801,7 +809,10 @@ impl<M: Model> Instance<M> {
             return memo.instant;
         }
         let (instant, count) = self.snap_afresh(t);
-        self.snapped.set(Some(SnapMemo { time: t, instant, count }));
+        self.snapped.set(Some(SnapMemo { time: t, instant }));
+        if let Some(count) = count {
+            self.counted.set(Some(ClockCount { time: instant, period: self.data.solver_max_step, count }));
+        }
         instant
     }
 
@@ -1177,6 +1188,8 @@ mod tests {
         scaled: f64,
         /// A breakpoint [s] if positive.
         breakpoint: f64,
+        /// An input that nothing reads: setting it is what a master's fmi2SetReal between steps does.
+        unread: f64,
         /// Calls of discrete_update: at the breakpoint (the model has no event indicators).
         discrete_updates: i32,
     }
@@ -1196,6 +1209,7 @@ mod tests {
                 Variable::parameter("stiffness", 0.0, |m: &mut Growth| &mut m.stiffness),
                 Variable::parameter("scale", 1.0, |m: &mut Growth| &mut m.scale),
                 Variable::parameter("breakpoint", 0.0, |m: &mut Growth| &mut m.breakpoint),
+                Variable::input("unread", 0.0, |m: &mut Growth| &mut m.unread),
                 Variable::output("scaled", |m: &mut Growth| &mut m.scaled),
                 Variable::local("discrete_updates", |m: &mut Growth| &mut m.discrete_updates),
             ]
@@ -1293,10 +1307,11 @@ mod tests {
     }
 
     /// A model without states whose discrete logic runs at `breakpoint` (if positive); its output
-    /// `evaluated_at` is the time its outputs were evaluated at.
+    /// `evaluated_at` is the time its outputs were evaluated at; `unread` is an input nothing reads.
     #[derive(Debug, Clone, Default)]
     struct Sampled {
         breakpoint: f64,
+        unread: f64,
         evaluated_at: f64,
         discrete_updates: i32,
     }
@@ -1313,6 +1328,7 @@ mod tests {
         fn variables() -> Vec<Variable<Self>> {
             vec![
                 Variable::parameter("breakpoint", 0.0, |m: &mut Sampled| &mut m.breakpoint),
+                Variable::input("unread", 0.0, |m: &mut Sampled| &mut m.unread),
                 Variable::output("evaluated_at", |m: &mut Sampled| &mut m.evaluated_at),
                 Variable::local("discrete_updates", |m: &mut Sampled| &mut m.discrete_updates),
             ]
@@ -1336,6 +1352,7 @@ mod tests {
     /// Steps of `h` from 0 (communication points multiples of h, or `accumulated` sums of it, ulps
     /// off) until the stop time 0.2 s, through the steady path and through the general path, which
     /// is the reference: the memos the steady path needs are forgotten before each of its steps.
+    /// Every other step sets the input `unread` first on both, as a master's fmi2SetReal would.
     /// Times, states, the output `output` as read after each step, the discrete updates (`updates`)
     /// and the step results must agree bit for bit, the discrete logic must run once (at the
     /// model's breakpoint, 50.5 ms, off the substep clock), and where `mostly_steady` the steady
@@ -1351,7 +1368,13 @@ mod tests {
             let (mut general, _) = initialized_until::<T>(parameters, Some(0.2));
             let (mut current, mut steps, mut taken) = (0.0, 0u32, 0u32);
             loop {
+                if steps % 2 == 1 {
+                    for instance in [&mut steady, &mut general] {
+                        instance.set(&[vr("unread")], "Real", |_| Value::Real(f64::from(steps))).unwrap();
+                    }
+                }
                 taken += u32::from(steady.steady_step(current, h).is_some());
+                general.counted.set(None);
                 general.data_changed();
                 let result = steady.do_step(current, h);
                 assert_eq!(result, general.do_step(current, h), "h = {h} at {current}");

@@ -5,7 +5,7 @@
 //! every step of a fixed-step master whose step is a multiple of solver_max_step or below it; any
 //! other step takes the general one (`Instance::step_end`), which reaches the same ends.
 
-use super::instance::{Instance, SnapMemo, MAX_SUBSTEPS_PER_STEP};
+use super::instance::{ClockCount, Instance, SnapMemo, MAX_SUBSTEPS_PER_STEP};
 use crate::clock::{self, Clock};
 use crate::model::Model;
 
@@ -32,8 +32,9 @@ impl TickRun {
 
 impl<M: Model> Instance<M> {
     /// If the step from `current` over `h` is steady: the snap of its end (what the general path
-    /// would remember, `instant` is the end) and its substep ends.
-    pub(super) fn steady_step(&self, current: f64, h: f64) -> Option<(SnapMemo, TickRun)> {
+    /// would remember, `instant` is the end), the clock's count there, and its substep ends. It asks
+    /// for the first breakpoint as the general path would first do.
+    pub(super) fn steady_step(&self, current: f64, h: f64) -> Option<(SnapMemo, ClockCount, TickRun)> {
         let start = self.data.time;
         // The same instant: stricter than the general path's tolerance for the communication point.
         let from_start = current == start || clock::same_instant(current, start);
@@ -41,24 +42,28 @@ impl<M: Model> Instance<M> {
             return None;
         }
         let requested = current + h;
+        let period = self.data.solver_max_step;
         let (end, count, next) = if M::STATES > 0 {
-            let from = self.snapped.get().filter(|memo| memo.instant == start)?.count?;
-            let (end, count) = self.steady_end(start, requested, h, from)?;
-            (end, Some(count), from + 1)
+            let counted = self.counted.get().filter(|c| c.time == start && c.period == period)?;
+            let (end, count) = self.steady_end(start, requested, h, counted.count)?;
+            (end, count, counted.count + 1)
         } else {
-            (requested > start).then_some((requested, None, 0))?
+            (requested > start).then_some((requested, 0, 0))?
         };
         let stop_near =
             self.stop_time().is_some_and(|stop| requested > stop || clock::same_instant(requested, stop));
-        // Every breakpoint query of the general path would be answered by the memo: none lies before
-        // two resolutions past the end (so none is the same instant as the end either).
-        let memo = self.breakpoint_memo()?;
-        let clear = memo.after <= start - 2.0 * clock::resolution(start)
-            && memo.answer.is_none_or(|b| b > end + 2.0 * clock::resolution(end));
-        if stop_near || !clear {
+        if stop_near {
             return None;
         }
-        Some((SnapMemo { time: requested, instant: end, count }, TickRun { at: start, next }))
+        // The general path's first query; its later ones in this step would get the same answer from
+        // the memo, which no breakpoint before two resolutions past the end (so none the same
+        // instant as the end either) leaves unused.
+        let breakpoint = self.model_breakpoint(start - 2.0 * clock::resolution(start));
+        if breakpoint.is_some_and(|b| b <= end + 2.0 * clock::resolution(end)) {
+            return None;
+        }
+        let counted = ClockCount { time: end, period, count };
+        Some((SnapMemo { time: requested, instant: end }, counted, TickRun { at: start, next }))
     }
 
     /// For a model with states: the end of a step from `start`, which is counted as tick `from` of
