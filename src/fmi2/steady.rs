@@ -1,9 +1,10 @@
 //! The steady step: a co-simulation step from where the last one ended, with no model breakpoint
 //! and no stop time near, that either ends at a tick of the substep clock a whole number of periods
 //! on or before the next tick. Its end and its substep ends then follow from the count of the clock
-//! at its start, and no breakpoint needs to be asked for. `fmi2DoStep` takes this path for nearly
-//! every step of a fixed-step master whose step is a multiple of solver_max_step or below it; any
-//! other step takes the general one (`Instance::step_end`), which reaches the same ends.
+//! at its start, and only the first breakpoint is asked for. `fmi2DoStep` takes this path for
+//! nearly every step of a fixed-step master whose step is a multiple of solver_max_step or below it,
+//! inputs set between steps or not; any other step takes the general one (`Instance::step_end`),
+//! which reaches the same ends.
 
 use super::instance::{ClockCount, Instance, SnapMemo, MAX_SUBSTEPS_PER_STEP};
 use crate::clock::{self, Clock};
