@@ -1354,12 +1354,14 @@ mod tests {
     /// is the reference: the memos the steady path needs are forgotten before each of its steps.
     /// Every other step sets the input `unread` first on both, as a master's fmi2SetReal would.
     /// Times, states, the output `output` as read after each step, the discrete updates (`updates`)
-    /// and the step results must agree bit for bit, the discrete logic must run once (at the
-    /// model's breakpoint, 50.5 ms, off the substep clock), and where `mostly_steady` the steady
-    /// path must be taken for most steps.
+    /// and the step results must agree bit for bit, the output must be its closed form at the
+    /// step's end (`closed_form(time, output)`), the discrete logic must run once (at the model's
+    /// breakpoint, 50.5 ms, off the substep clock), and where `mostly_steady` the steady path must
+    /// be taken for most steps.
     fn assert_steady_steps_are_general<T: Model>(
         parameters: &[(&str, f64)],
         output: &str,
+        closed_form: fn(f64, f64) -> bool,
         updates: fn(&T) -> i32,
         cases: &[(f64, bool, bool)],
     ) {
@@ -1388,6 +1390,9 @@ mod tests {
                         read[0].to_bits(),
                     )
                 };
+                let (time, _, read) = bits(&mut steady);
+                let (time, read) = (f64::from_bits(time), f64::from_bits(read));
+                assert!(closed_form(time, read), "h = {h}: {output} = {read} at {time}");
                 assert_eq!(bits(&mut steady), bits(&mut general), "h = {h} at {current}");
                 let (a, b) = (updates(&steady.data.model), updates(&general.data.model));
                 assert_eq!(a, b, "h = {h} at {current}");
@@ -1404,12 +1409,14 @@ mod tests {
 
     /// The steady path (`steady.rs`) is the general path for a model with states, for steps that
     /// are whole multiples of solver_max_step (1 ms), below it and in between; it must be taken
-    /// for most steps where the step is a multiple of the clock's period or below it.
+    /// for most steps where the step is a multiple of the clock's period or below it. Closed form:
+    /// x' = x from 1 gives scaled = x = e^t (RK4 at substeps ≤ 1 ms is within 1e-12 of it over 0.2 s).
     #[test]
     fn steady_steps_are_the_general_steps() {
         assert_steady_steps_are_general::<Growth>(
             &[("breakpoint", 0.0505), ("solver_max_step", 1e-3)],
             "scaled",
+            |t, scaled| (scaled - t.exp()).abs() <= 1e-12 * t.exp(),
             |m| m.discrete_updates,
             &[
                 (1e-3, false, true),
@@ -1424,13 +1431,15 @@ mod tests {
     }
 
     /// The same for a model without states, which has no substep clock: every step away from the
-    /// breakpoint and the stop time is steady, and skips the substep loop.
+    /// breakpoint and the stop time is steady, and skips the substep loop. Closed form: outputs are
+    /// evaluated just after the step's end (the right limit, `Instance::evaluation_time`).
     #[test]
     fn steady_steps_without_states_are_the_general_steps() {
         let cases = [1e-3, 3e-4, 1.5e-3, 1e-2, 0.03].map(|h| [(h, false, true), (h, true, true)]);
         assert_steady_steps_are_general::<Sampled>(
             &[("breakpoint", 0.0505)],
             "evaluated_at",
+            |t, evaluated_at| evaluated_at == t.next_up(),
             |m| m.discrete_updates,
             cases.as_flattened(),
         );

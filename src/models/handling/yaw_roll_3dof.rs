@@ -395,9 +395,8 @@ Steering, speed and disturbances as in Bicycle2Dof: the default experiment is th
         self.vehicle.update_derived();
         (self.sprung_mass, self.roll_arm) = self.roll_geometry();
         self.update_roll_coefficients();
-        let roll_stiffness = self.front.roll_stiffness + self.rear.roll_stiffness;
-        let (ms, h) = (self.sprung_mass, self.roll_arm);
-        self.roll_gradient = ms * h / (roll_stiffness - ms * STANDARD_GRAVITY * h);
+        // φ/a_y = m_s h / (k_φ − m_s g h), the restoring group negated (exactly).
+        self.roll_gradient = self.roll.coupling / -self.roll.restoring;
     }
 
     fn next_breakpoint(&self, t: f64) -> Option<f64> {
