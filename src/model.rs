@@ -109,6 +109,16 @@ pub trait Model: Default + Clone + Send + 'static {
     /// Computes every output, calculated parameter and local from the state.
     fn outputs(&mut self, t: f64, x: &[f64]);
 
+    /// `outputs`, for a model whose outputs compute dx/dt on the way: it also writes them to `dx`
+    /// and returns true. The framework then takes them as the first stage of the next step that
+    /// starts from this point unchanged, and for fmi2GetDerivatives, instead of evaluating the
+    /// right-hand side once more. They must be bit for bit those of `derivatives(t, x, dx)`
+    /// (`state_variables_are_the_states` checks every model).
+    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], _dx: &mut [f64]) -> bool {
+        self.outputs(t, x);
+        false
+    }
+
     /// After every accepted integration step (each Co-Simulation substep, each Model Exchange
     /// fmi2CompletedIntegratorStep): memory that only speeds up later evaluations, such as an
     /// iteration's warm start. Never a discrete decision: those belong in `discrete_update`.

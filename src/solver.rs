@@ -12,6 +12,17 @@ fmi_enum! {
     }
 }
 
+/// Where a step's first stage f(t⁺, x) comes from.
+#[derive(Debug, Clone, Copy)]
+pub enum FirstStage<'a> {
+    /// The step evaluates it.
+    Evaluate,
+    /// Evaluated elsewhere, at the same point.
+    Given(&'a [f64]),
+    /// The solver's last step started at the same point: its first stage holds.
+    Kept,
+}
+
 /// Classic fourth-order Runge–Kutta with preallocated stage buffers (no allocation per step).
 ///
 /// A substep evaluates the right-hand side on the open interval (t, t + dt): the first stage one ulp
@@ -43,12 +54,23 @@ impl Rk4 {
     /// Inlined, so that a caller whose state length is a constant (`x[..Model::STATES]`) gets the
     /// stage loops at that length: unrolled, without bounds checks.
     #[inline(always)]
-    pub fn step(&mut self, f: impl Fn(f64, &[f64], &mut [f64]), t: f64, dt: f64, x: &mut [f64]) {
+    pub fn step(
+        &mut self,
+        f: impl Fn(f64, &[f64], &mut [f64]),
+        t: f64,
+        dt: f64,
+        x: &mut [f64],
+        first_stage: FirstStage,
+    ) {
         let n = x.len();
         let Rk4 { k1, k2, k3, k4, stage } = self;
         let (k1, k2, k3, k4, stage) =
             (&mut k1[..n], &mut k2[..n], &mut k3[..n], &mut k4[..n], &mut stage[..n]);
-        f(t.next_up(), x, k1);
+        match first_stage {
+            FirstStage::Evaluate => f(t.next_up(), x, k1),
+            FirstStage::Given(known) => k1.copy_from_slice(&known[..n]),
+            FirstStage::Kept => {}
+        }
         combine(stage, x, 0.5 * dt, k1);
         f(t + 0.5 * dt, stage, k2);
         combine(stage, x, 0.5 * dt, k2);
@@ -122,20 +144,28 @@ impl Dopri5 {
         Dopri5 { k: std::array::from_fn(|_| vec![0.0; states]), stage: vec![0.0; states] }
     }
 
-    /// A trial step from `t` over `dt`: writes the fifth-order result to `out` and returns the error
-    /// relative to `tolerance` (accept if <= 1; NaN or infinite if the trial left finite numbers).
-    /// Stages are evaluated inside the open interval, as in [`Rk4::step`].
+    /// A trial step from the point (`t`, `x`) over `dt`: writes the fifth-order result to `out` and
+    /// returns the error relative to `tolerance` (accept if <= 1; NaN or infinite if the trial left
+    /// finite numbers). Stages are evaluated inside the open interval, as in [`Rk4::step`].
     pub fn try_step(
         &mut self,
         f: impl Fn(f64, &[f64], &mut [f64]),
-        t: f64,
+        (t, x): (f64, &[f64]),
+        first_stage: FirstStage,
         dt: f64,
-        x: &[f64],
         out: &mut [f64],
         tolerance: f64,
     ) -> f64 {
         let Dopri5 { k, stage } = self;
-        for s in 0..7 {
+        let evaluated_from = match first_stage {
+            FirstStage::Evaluate => 0,
+            FirstStage::Given(known) => {
+                k[0].copy_from_slice(&known[..x.len()]);
+                1
+            }
+            FirstStage::Kept => 1,
+        };
+        for s in evaluated_from..7 {
             for i in 0..x.len() {
                 stage[i] = x[i] + dt * (0..s).map(|j| DP_A[s][j] * k[j][i]).sum::<f64>();
             }
@@ -183,9 +213,9 @@ mod tests {
         let mut rk4 = Rk4::new(1);
         let jump = |t: f64, _: &[f64], dx: &mut [f64]| dx[0] = if t >= 1.0 { 1.0 } else { 0.0 };
         let mut x = [0.0];
-        rk4.step(jump, 0.5, 0.5, &mut x);
+        rk4.step(jump, 0.5, 0.5, &mut x, FirstStage::Evaluate);
         assert_eq!(x[0], 0.0);
-        rk4.step(jump, 1.0, 0.5, &mut x);
+        rk4.step(jump, 1.0, 0.5, &mut x, FirstStage::Evaluate);
         assert_eq!(x[0], 0.5);
     }
 
@@ -194,10 +224,24 @@ mod tests {
     fn dopri5_is_fifth_order_with_an_error_estimate() {
         let mut dopri = Dopri5::new(1);
         let mut out = [0.0];
-        let error = dopri.try_step(|_, x, dx| dx[0] = -x[0], 0.0, 0.1, &[1.0], &mut out, 1e-6);
+        let error = dopri.try_step(
+            |_, x, dx| dx[0] = -x[0],
+            (0.0, &[1.0]),
+            FirstStage::Evaluate,
+            0.1,
+            &mut out,
+            1e-6,
+        );
         assert!((out[0] - (-0.1f64).exp()).abs() < 1e-9);
         assert!(error > 0.0 && error < 1.0, "error {error}");
-        let error = dopri.try_step(|_, x, dx| dx[0] = -x[0], 0.0, 2.0, &[1.0], &mut out, 1e-6);
+        let error = dopri.try_step(
+            |_, x, dx| dx[0] = -x[0],
+            (0.0, &[1.0]),
+            FirstStage::Evaluate,
+            2.0,
+            &mut out,
+            1e-6,
+        );
         assert!(error > 1.0, "a long step must be rejected: {error}");
     }
 
@@ -206,7 +250,7 @@ mod tests {
     fn rk4_is_fourth_order() {
         let mut rk4 = Rk4::new(1);
         let mut x = [1.0];
-        rk4.step(|_, x, dx| dx[0] = -x[0], 0.0, 0.1, &mut x);
+        rk4.step(|_, x, dx| dx[0] = -x[0], 0.0, 0.1, &mut x, FirstStage::Evaluate);
         let error = (x[0] - (-0.1f64).exp()).abs();
         assert!(error < 1e-7 && error > 1e-9, "error {error}");
     }

@@ -11,7 +11,7 @@
 use super::instance::Instance;
 use crate::clock;
 use crate::model::Model;
-use crate::solver::Method;
+use crate::solver::{FirstStage, Method};
 
 /// The sign class of an indicator: -1, 0 or +1 (NaN, which no model should produce, counts as 0).
 fn sign(z: f64) -> i8 {
@@ -158,7 +158,8 @@ impl<M: Model> Instance<M> {
         Some(after)
     }
 
-    /// `data.x` integrated from `x_before_substep` at `start` to `t` in one step of the solver.
+    /// `data.x` integrated from `x_before_substep` at `start` to `t` in one step of the solver. The
+    /// step just accepted started there too, so its first stage holds.
     fn step_from(&mut self, start: f64, t: f64) {
         let model = &self.data.model;
         let derivatives = |t: f64, x: &[f64], dx: &mut [f64]| model.derivatives(t, x, dx);
@@ -166,15 +167,15 @@ impl<M: Model> Instance<M> {
             Method::Rk4 => {
                 let x = &mut self.data.x[..M::STATES];
                 x.copy_from_slice(&self.x_before_substep[..M::STATES]);
-                self.rk4.step(derivatives, start, t - start, x);
+                self.rk4.step(derivatives, start, t - start, x, FirstStage::Kept);
             }
             Method::Dopri5 => {
                 let tolerance = self.data.solver_tolerance;
                 self.dopri5.try_step(
                     derivatives,
-                    start,
+                    (start, &self.x_before_substep),
+                    FirstStage::Kept,
                     t - start,
-                    &self.x_before_substep,
                     &mut self.x_trial,
                     tolerance,
                 );

@@ -11,7 +11,7 @@ use super::steady::TickRun;
 use super::ModelInfo;
 use crate::clock::{self, Clock};
 use crate::model::{Access, Causality, Model, Value, Variability, Variable, VariableSpec};
-use crate::solver::{step_factor, stiff_substep_end, Dopri5, Method, Rk4};
+use crate::solver::{step_factor, stiff_substep_end, Dopri5, FirstStage, Method, Rk4};
 use std::cell::Cell;
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -270,8 +270,10 @@ pub struct Instance<M: Model> {
     /// The clock's count at the last snapped instant that is no breakpoint, for the next steady step
     /// (`steady.rs`); unlike the memos above it survives inputs set between steps.
     pub(super) counted: Cell<Option<ClockCount>>,
-    /// `data.dx` holds the derivatives at the current state.
+    /// `data.dx` holds the derivatives at the current state, evaluated at `derivatives_at` [s]
+    /// (meaningful while `outputs_valid`).
     derivatives_valid: bool,
+    derivatives_at: f64,
     pub(super) rk4: Rk4,
     pub(super) dopri5: Dopri5,
     pub(super) x_before_substep: Vec<f64>,
@@ -328,6 +330,7 @@ impl<M: Model> Instance<M> {
             snapped: Cell::new(None),
             counted: Cell::new(None),
             derivatives_valid: false,
+            derivatives_at: f64::NAN,
             rk4: Rk4::new(M::STATES),
             dopri5: Dopri5::new(M::STATES),
             x_before_substep: vec![0.0; M::STATES],
@@ -489,9 +492,10 @@ impl<M: Model> Instance<M> {
             self.data.model.update_parameters();
             self.data.model.initialize(&mut self.data.x);
         }
-        self.data.model.outputs(self.evaluation_time(), &self.data.x);
+        let t = self.evaluation_time();
+        self.derivatives_valid = self.data.model.outputs_and_derivatives(t, &self.data.x, &mut self.data.dx);
+        self.derivatives_at = t;
         self.outputs_valid = true;
-        self.derivatives_valid = false;
         Ok(())
     }
 
@@ -517,7 +521,7 @@ impl<M: Model> Instance<M> {
         if !self.derivatives_valid {
             let t = self.evaluation_time();
             self.data.model.derivatives(t, &self.data.x, &mut self.data.dx);
-            self.derivatives_valid = true;
+            (self.derivatives_valid, self.derivatives_at) = (true, t);
         }
         Ok(())
     }
@@ -891,6 +895,9 @@ impl<M: Model> Instance<M> {
     /// Models without continuous states skip the ticks and only visit their breakpoints.
     /// A steady step passes its substep ends in `run`: they hold until the discrete logic runs.
     fn integrate(&mut self, start: f64, end: f64, mut run: Option<TickRun>) -> Outcome {
+        // The derivatives that the outputs read since the last step left at its first stage's point.
+        let first_stage_known =
+            self.outputs_valid && self.derivatives_valid && self.derivatives_at == start.next_up();
         self.states_changed();
         if M::STATES == 0 && run.is_some() {
             // Without states and with no breakpoint before the end, nothing happens until then.
@@ -927,7 +934,12 @@ impl<M: Model> Instance<M> {
                 return self.too_many_substeps(t);
             }
             let locate = located < MAX_STATE_EVENTS_PER_SUBSTEP;
-            let crossing = if M::STATES > 0 { self.integrate_substep(t, next, locate)? } else { None };
+            let first_stage_known = first_stage_known && t == start;
+            let crossing = if M::STATES > 0 {
+                self.integrate_substep(t, next, locate, first_stage_known)?
+            } else {
+                None
+            };
             if M::STATES > 0 {
                 self.data.model.completed_step(crossing.unwrap_or(next), &self.data.x);
             }
@@ -998,24 +1010,51 @@ impl<M: Model> Instance<M> {
     /// One substep (no longer than solver_max_step, without a breakpoint inside) with the chosen
     /// method; it ends early at the first sign change of an event indicator, whose time it returns.
     /// With `locate` false a sign change is not located: the substep ends at `end` as a crossing.
-    fn integrate_substep(&mut self, start: f64, end: f64, locate: bool) -> Outcome<Option<f64>> {
+    /// `first_stage_known`: `data.dx` holds the derivatives at (start⁺, x), the first stage.
+    fn integrate_substep(
+        &mut self,
+        start: f64,
+        end: f64,
+        locate: bool,
+        first_stage_known: bool,
+    ) -> Outcome<Option<f64>> {
         match self.data.solver {
             Method::Rk4 => {
                 self.x_before_substep[..M::STATES].copy_from_slice(&self.data.x[..M::STATES]);
                 let model = &self.data.model;
                 let x = &mut self.data.x[..M::STATES];
-                self.rk4.step(|t, x, dx| model.derivatives(t, x, dx), start, end - start, x);
+                let first_stage = Self::first_stage(first_stage_known, &self.data.dx);
+                self.rk4.step(|t, x, dx| model.derivatives(t, x, dx), start, end - start, x, first_stage);
                 self.check_finite(start, end)?;
                 Ok(self.locate_crossing(start, end, locate))
             }
-            Method::Dopri5 => self.dopri5_substep(start, end, locate),
+            Method::Dopri5 => self.dopri5_substep(start, end, locate, first_stage_known),
+        }
+    }
+
+    /// The first stage of a substep: `dx` if it holds it, else evaluated.
+    fn first_stage(known: bool, dx: &[f64]) -> FirstStage<'_> {
+        if known {
+            FirstStage::Given(dx)
+        } else {
+            FirstStage::Evaluate
         }
     }
 
     /// Error-controlled Dormand–Prince trials over one substep, starting with the whole substep, so
     /// that the result depends only on the FMU state; each accepted trial is checked for a crossing.
+    /// The first trial's first stage is `data.dx` with `first_stage_known`; a rejected trial's holds
+    /// for the next, which starts from the same point.
     #[inline(never)]
-    fn dopri5_substep(&mut self, start: f64, end: f64, locate: bool) -> Outcome<Option<f64>> {
+    fn dopri5_substep(
+        &mut self,
+        start: f64,
+        end: f64,
+        locate: bool,
+        first_stage_known: bool,
+    ) -> Outcome<Option<f64>> {
+        // Whether the next trial's first stage is `data.dx`, or the last trial's.
+        let (mut given, mut kept) = (first_stage_known, false);
         let mut t = start;
         let mut dt = end - start;
         // A sign change seen but not located: handled at the substep's end.
@@ -1038,15 +1077,17 @@ impl<M: Model> Instance<M> {
             let last = dt >= end - t;
             let t_next = if last { end } else { t + dt };
             let model = &self.data.model;
+            let first_stage = if kept { FirstStage::Kept } else { Self::first_stage(given, &self.data.dx) };
             let error = self.dopri5.try_step(
                 |t, x, dx| model.derivatives(t, x, dx),
-                t,
+                (t, &self.data.x),
+                first_stage,
                 t_next - t,
-                &self.data.x,
                 &mut self.x_trial,
                 self.data.solver_tolerance,
             );
             let tried = t_next - t;
+            (given, kept) = (false, error > 1.0);
             if error <= 1.0 {
                 self.x_before_substep.copy_from_slice(&self.data.x);
                 self.data.x.copy_from_slice(&self.x_trial);
@@ -1192,6 +1233,8 @@ mod tests {
         unread: f64,
         /// Calls of discrete_update: at the breakpoint (the model has no event indicators).
         discrete_updates: i32,
+        /// Calls of derivatives.
+        evaluations: Cell<u32>,
     }
 
     impl Model for Growth {
@@ -1220,6 +1263,7 @@ mod tests {
         }
 
         fn derivatives(&self, _t: f64, x: &[f64], dx: &mut [f64]) {
+            self.evaluations.set(self.evaluations.get() + 1);
             dx[0] = self.rate * x[0];
         }
 
@@ -1235,8 +1279,50 @@ mod tests {
             self.scaled = self.scale * x[0];
         }
 
+        fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
+            self.outputs(t, x);
+            dx[0] = self.rate * x[0];
+            true
+        }
+
         fn discrete_update(&mut self, _t: f64, _x: &mut [f64]) {
             self.discrete_updates += 1;
+        }
+    }
+
+    /// The derivatives that the outputs read after a step give on the way are the next step's first
+    /// stage: RK4 evaluates the model 3 times per substep instead of 4, with the same states bit for
+    /// bit as an instance whose outputs are never read, for both solvers. An input set in between
+    /// makes the step evaluate its first stage again.
+    #[test]
+    fn outputs_read_after_a_step_give_the_next_first_stage() {
+        for (solver, evaluations_per_step) in [(1, 4), (2, 7)] {
+            let parameters = [("rate", -3.0)];
+            let (mut reading, vr) = initialized_with(&parameters);
+            let (mut blind, _) = initialized_with(&parameters);
+            for instance in [&mut reading, &mut blind] {
+                instance.data.solver = if solver == 1 { Method::Rk4 } else { Method::Dopri5 };
+            }
+            let mut t = 0.0;
+            for step in 0..20 {
+                let input_set = step % 5 == 4;
+                if input_set {
+                    reading.set(&[vr("unread")], "Real", |_| Value::Real(1.0)).unwrap();
+                }
+                let before = reading.data.model.evaluations.get();
+                reading.do_step(t, 1e-3).unwrap();
+                blind.do_step(t, 1e-3).unwrap();
+                let evaluations = reading.data.model.evaluations.get() - before;
+                if step > 0 {
+                    let expected = evaluations_per_step - u32::from(!input_set);
+                    assert_eq!(evaluations, expected, "solver {solver}, step {step}");
+                }
+                let mut read = [0.0];
+                reading.get_real(&[vr("scaled")], &mut read).unwrap();
+                assert_eq!(reading.data.x[0].to_bits(), blind.data.x[0].to_bits(), "step {step}");
+                t += 1e-3;
+            }
+            assert!((reading.data.x[0] - (-3.0 * t).exp()).abs() < 1e-12);
         }
     }
 

@@ -175,7 +175,15 @@ mod tests {
         for (i, a) in x.iter().enumerate() {
             assert!(x[..i].iter().all(|b| b != a), "{id}: two states have the same value {a}");
         }
-        snapshot.model.outputs(snapshot.time.next_up(), &x);
+        let t = snapshot.time.next_up();
+        snapshot.model.outputs(t, &x);
+        // The derivatives the outputs give on the way are those of `derivatives`, bit for bit.
+        let (mut derivatives, mut with_outputs) = (vec![0.0; M::STATES], vec![f64::NAN; M::STATES]);
+        snapshot.model.derivatives(t, &x, &mut derivatives);
+        if snapshot.model.clone().outputs_and_derivatives(t, &x, &mut with_outputs) {
+            let bits = |v: &[f64]| v.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&with_outputs), bits(&derivatives), "{id}: outputs_and_derivatives");
+        }
         for (state, &value) in states.iter().zip(&x) {
             if let Some(vr) = table.value_reference(state.name) {
                 let read = read(&info.access[vr], &table.variables[vr], &mut snapshot);

@@ -242,10 +242,16 @@ Timing: the controller samples every 1/controller_rate seconds and publishes eac
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {
-        self.powertrain.record(&x[..POWERTRAIN_STATES], self.pedals());
+        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
+    }
+
+    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
+        self.powertrain.record(&x[..POWERTRAIN_STATES], self.pedals(), &mut dx[..POWERTRAIN_STATES]);
+        dx[LEADER_POSITION] = self.leader.speed();
         self.leader_in_lane = self.leader.present(t);
         self.gap = if self.leader_in_lane { Self::gap_of(x) } else { self.held_gap };
         self.leader.speed_total = self.leader.speed();
+        true
     }
 
     /// The gearbox acts on the commands held before the instant, then the controller publishes and

@@ -9,7 +9,9 @@
 //! Axle forces, slip angles (ISO sign) and disturbances are those of [`SingleTrack`].
 
 use super::path::Path;
-use super::single_track::{SingleTrack, VehicleDefaults, LATERAL_MOTION_DEPENDENCIES, LATERAL_MOTION_STATES};
+use super::single_track::{
+    PlanarForces, SingleTrack, VehicleDefaults, LATERAL_MOTION_DEPENDENCIES, LATERAL_MOTION_STATES,
+};
 use crate::model::{Experiment, Model, Reads, StateVariable, Variable};
 use crate::models::join_states;
 
@@ -21,6 +23,20 @@ pub struct Bicycle2Dof {
 impl Bicycle2Dof {
     fn vehicle(&mut self) -> &mut SingleTrack {
         &mut self.vehicle
+    }
+
+    /// The forces at time `t` [s] and state x = [v_y, r, path], on the static tire loads.
+    fn forces(&self, t: f64, x: &[f64]) -> PlanarForces {
+        self.vehicle.forces(t, x[0], x[1], &self.vehicle.static_tire_loads())
+    }
+
+    /// dx of the states x under the forces `f`.
+    #[inline(always)]
+    fn write_derivatives(&self, x: &[f64], f: &PlanarForces, dx: &mut [f64]) {
+        let (vy, r) = (x[0], x[1]);
+        dx[0] = f.lateral / self.vehicle.mass - f.speed * r;
+        dx[1] = f.yaw_moment / self.vehicle.yaw_inertia;
+        dx[2..5].copy_from_slice(&self.vehicle.path_rates(&x[2..5], vy, r));
     }
 }
 
@@ -71,16 +87,17 @@ Calculated parameters (steady-state handling, reference sheet 4.3; they follow v
     }
 
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
-        let (vy, r) = (x[0], x[1]);
-        let f = self.vehicle.forces(t, vy, r, &self.vehicle.static_tire_loads());
-        dx[0] = f.lateral / self.vehicle.mass - f.speed * r;
-        dx[1] = f.yaw_moment / self.vehicle.yaw_inertia;
-        dx[2..5].copy_from_slice(&self.vehicle.path_rates(&x[2..5], vy, r));
+        self.write_derivatives(x, &self.forces(t, x), dx);
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {
-        let (vy, r) = (x[0], x[1]);
-        let f = self.vehicle.forces(t, vy, r, &self.vehicle.static_tire_loads());
-        self.vehicle.record(&f, vy, r, &x[2..5], f.lateral / self.vehicle.mass);
+        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
+    }
+
+    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
+        let f = self.forces(t, x);
+        self.write_derivatives(x, &f, dx);
+        self.vehicle.record(&f, x[0], x[1], &x[2..5], f.lateral / self.vehicle.mass);
+        true
     }
 }

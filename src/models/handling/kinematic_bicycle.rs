@@ -74,6 +74,14 @@ impl KinematicBicycle {
         &mut self.path
     }
 
+    /// dx of the path states x on the `geometry` at the vehicle speed.
+    #[inline(always)]
+    fn write_derivatives(&self, x: &[f64], geometry: &Geometry, dx: &mut [f64]) {
+        let Geometry { sideslip_sin_cos: (sin, cos), curvature, .. } = *geometry;
+        let speed = self.vehicle_speed;
+        dx.copy_from_slice(&self.path.rates(x[2], speed * cos, speed * sin, speed * curvature));
+    }
+
     fn motion(&self, t: f64) -> Motion {
         let steer = self.steering.at(t);
         let args = [steer, self.rear_steer_angle, self.cg_to_front_axle, self.cg_to_rear_axle];
@@ -158,13 +166,17 @@ Steering: the front road-wheel angle is steer_angle + handwheel_angle/steering_r
     }
 
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
-        let Geometry { sideslip_sin_cos: (sin, cos), curvature, .. } = self.motion(t).geometry;
-        let speed = self.vehicle_speed;
-        dx.copy_from_slice(&self.path.rates(x[2], speed * cos, speed * sin, speed * curvature));
+        self.write_derivatives(x, &self.motion(t).geometry, dx);
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {
-        let Motion { steer, geometry: Geometry { sideslip_angle, curvature, .. } } = self.motion(t);
+        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
+    }
+
+    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
+        let motion = self.motion(t);
+        self.write_derivatives(x, &motion.geometry, dx);
+        let Motion { steer, geometry: Geometry { sideslip_angle, curvature, .. } } = motion;
         let limit = self.turn_radius_limit;
         self.steering.road_wheel_angle = steer;
         self.sideslip_angle = sideslip_angle;
@@ -173,5 +185,6 @@ Steering: the front road-wheel angle is steer_angle + handwheel_angle/steering_r
         self.turn_radius =
             if curvature.abs() * limit > 1.0 { 1.0 / curvature } else { limit.copysign(curvature) };
         self.path.record(x);
+        true
     }
 }

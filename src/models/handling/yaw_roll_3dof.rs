@@ -248,6 +248,16 @@ impl YawRoll3Dof {
         [split(static_loads[0], front), split(static_loads[1], rear)]
     }
 
+    /// dx of the states x under the accelerations `a` and forces `f`.
+    #[inline(always)]
+    fn write_derivatives(&self, x: &[f64], a: &Accelerations, f: &PlanarForces, dx: &mut [f64]) {
+        dx[0] = a.lateral - f.speed * x[1];
+        dx[1] = a.yaw;
+        dx[2] = x[3];
+        dx[3] = a.roll;
+        dx[4..7].copy_from_slice(&self.vehicle.path_rates(&x[4..7], x[0], x[1]));
+    }
+
     /// Accelerations, planar forces and tire loads at time `t` [s] and state `x`.
     fn accelerations(&self, t: f64, x: &[f64]) -> (Accelerations, PlanarForces, TireLoads) {
         let (vy, r, phi, p) = (x[0], x[1], x[2], x[3]);
@@ -405,15 +415,16 @@ Steering, speed and disturbances as in Bicycle2Dof: the default experiment is th
 
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
         let (a, f, _) = self.accelerations(t, x);
-        dx[0] = a.lateral - f.speed * x[1];
-        dx[1] = a.yaw;
-        dx[2] = x[3];
-        dx[3] = a.roll;
-        dx[4..7].copy_from_slice(&self.vehicle.path_rates(&x[4..7], x[0], x[1]));
+        self.write_derivatives(x, &a, &f, dx);
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {
+        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
+    }
+
+    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
         let (a, f, loads) = self.accelerations(t, x);
+        self.write_derivatives(x, &a, &f, dx);
         self.vehicle.record(&f, x[0], x[1], &x[4..7], a.lateral);
         self.roll_angle = x[2];
         self.roll_rate = x[3];
@@ -422,5 +433,6 @@ Steering, speed and disturbances as in Bicycle2Dof: the default experiment is th
             axle.tire_loads = loads;
             axle.load_transfer = 0.5 * (loads[0] - loads[1]);
         }
+        true
     }
 }

@@ -161,6 +161,28 @@ impl Longitudinal2Dof {
         }
     }
 
+    /// dx of the states x under the forces `balance`, None while the vehicle is held at rest.
+    #[inline(always)]
+    fn write_derivatives(&self, x: &[f64], braking: bool, balance: Option<&Balance>, dx: &mut [f64]) {
+        match balance {
+            None => {
+                dx[SPEED] = 0.0;
+                dx[WHEEL_SPEED] = 0.0;
+            }
+            Some(b) => {
+                dx[SPEED] = self.acceleration(b);
+                dx[WHEEL_SPEED] = self.wheel_brake.spin_acceleration(
+                    self.wheel.inertia,
+                    x[WHEEL_SPEED],
+                    b.free_torque,
+                    b.conditions.brake,
+                );
+            }
+        }
+        (dx[VALVE_LAG], dx[PRESSURE]) = self.abs.rates(x[VALVE_LAG]);
+        dx[TRIP].copy_from_slice(&Standstill::trip_rates(braking, balance.is_none(), x[SPEED]));
+    }
+
     fn balance(&self, t: f64, x: &[f64]) -> Balance {
         self.with_forces(self.conditions(t, x), x[SPEED])
     }
@@ -389,21 +411,8 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
         let conditions = self.conditions(t, x);
         let braking = conditions.braking;
         let at_rest = self.standstill.holds(Self::at_zero(x), conditions.held_at_rest);
-        if at_rest {
-            dx[SPEED] = 0.0;
-            dx[WHEEL_SPEED] = 0.0;
-        } else {
-            let b = self.with_forces(conditions, x[SPEED]);
-            dx[SPEED] = self.acceleration(&b);
-            dx[WHEEL_SPEED] = self.wheel_brake.spin_acceleration(
-                self.wheel.inertia,
-                x[WHEEL_SPEED],
-                b.free_torque,
-                b.conditions.brake,
-            );
-        }
-        (dx[VALVE_LAG], dx[PRESSURE]) = self.abs.rates(x[VALVE_LAG]);
-        dx[TRIP].copy_from_slice(&Standstill::trip_rates(braking, at_rest, x[SPEED]));
+        let balance = (!at_rest).then(|| self.with_forces(conditions, x[SPEED]));
+        self.write_derivatives(x, braking, balance.as_ref(), dx);
     }
 
     fn event_indicators(&self, t: f64, x: &[f64], z: &mut [f64]) {
@@ -444,7 +453,13 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {
+        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
+    }
+
+    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
         let b = self.balance(t, x);
+        let held = self.standstill.holds(Self::at_zero(x), b.conditions.held_at_rest);
+        self.write_derivatives(x, b.conditions.braking, (!held).then_some(&b), dx);
         let c = &b.conditions;
         // From the states alone (no holding check), so that the outputs feed no input through.
         let at_rest = self.standstill.stopped || Self::at_zero(x);
@@ -460,5 +475,6 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
         self.applied_brake_torque = c.brake;
         self.applied_brake_pressure = x[PRESSURE].max(0.0);
         self.standstill.record(at_rest, &x[TRIP]);
+        true
     }
 }

@@ -284,15 +284,21 @@ impl Powertrain {
 
     /// dx/dt in state `x` with the pedals at `pedals`.
     pub fn rates(&self, x: &[f64], pedals: Pedals, dx: &mut [f64]) {
-        let op = self.operating_point(x, pedals);
-        dx[ENGINE_SPEED] = self.engine_acceleration(&op);
+        self.write_rates(x, &self.operating_point(x, pedals), dx);
+    }
+
+    /// dx/dt in state `x` at its operating point `op`.
+    #[inline(always)]
+    fn write_rates(&self, x: &[f64], op: &Outputs, dx: &mut [f64]) {
+        dx[ENGINE_SPEED] = self.engine_acceleration(op);
         dx[VEHICLE_SPEED] = op.longitudinal_acceleration;
         dx[DISTANCE] = x[VEHICLE_SPEED];
     }
 
-    /// Computes the outputs in state `x` with the pedals at `pedals`.
-    pub fn record(&mut self, x: &[f64], pedals: Pedals) {
+    /// Computes the outputs in state `x` with the pedals at `pedals`, and writes dx/dt there to `dx`.
+    pub fn record(&mut self, x: &[f64], pedals: Pedals, dx: &mut [f64]) {
         self.out = self.operating_point(x, pedals);
+        self.write_rates(x, &self.out, dx);
     }
 
     /// The discrete part at an instant `t` [s] (a breakpoint or a sign change of an event
@@ -570,7 +576,12 @@ Built-in test: test_throttle (60 %) is added to the throttle input from test_thr
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {
-        self.record(x, self.driver_pedals(t));
+        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
+    }
+
+    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
+        self.record(x, self.driver_pedals(t), dx);
+        true
     }
 
     fn discrete_update(&mut self, t: f64, x: &mut [f64]) {

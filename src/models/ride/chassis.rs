@@ -419,18 +419,24 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
             .min_by(f64::total_cmp)
     }
 
-    /// States x = [q, q'].
-    pub fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
-        let (q, v) = Self::split(x);
-        let a = self.accelerations(&q, &v, &self.road(t));
+    /// dx = [q', q''] of the states x = [q, q'].
+    fn write_derivatives(v: &SVector<f64, N>, a: &SVector<f64, N>, dx: &mut [f64]) {
         dx[..N].copy_from_slice(v.as_slice());
         dx[N..2 * N].copy_from_slice(a.as_slice());
     }
 
-    pub fn outputs(&mut self, t: f64, x: &[f64]) {
+    pub fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
+        let (q, v) = Self::split(x);
+        let a = self.accelerations(&q, &v, &self.road(t));
+        Self::write_derivatives(&v, &a, dx);
+    }
+
+    /// The outputs at (t, x), and in `dx` the derivatives there, which they compute on the way.
+    pub fn outputs(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
         let (q, v) = Self::split(x);
         let road = self.road(t);
         let a = self.accelerations(&q, &v, &road);
+        Self::write_derivatives(&v, &a, dx);
         let motion = |i: usize| Motion { displacement: q[i], velocity: v[i], acceleration: a[i] };
         self.bounce = motion(0);
         if let Some(i) = self.rotations.0 {
@@ -540,7 +546,12 @@ macro_rules! chassis_dynamics {
         }
 
         fn outputs(&mut self, t: f64, x: &[f64]) {
-            self.$($path)+.outputs(t, x);
+            self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
+        }
+
+        fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
+            self.$($path)+.outputs(t, x, dx);
+            true
         }
     };
 }
@@ -729,7 +740,7 @@ mod tests {
         let moved: Vec<usize> = (0..14).filter(|&i| dx[i] != 0.0).collect();
         assert_eq!(moved, vec![7 + 5]);
         x[0] = 0.01;
-        c.outputs(0.0, &x);
+        c.outputs(0.0, &x, &mut dx);
         assert!(c.corners[0].suspension_travel > 0.0 && c.corners[2].tire_deflection < 0.0);
     }
 }

@@ -76,6 +76,15 @@ impl QuarterCar2Dof {
             tire: self.tire.force(zu - road, vu - road_rate),
         }
     }
+
+    /// dx = [z_s', z_s'', z_u', z_u''] of the states x under the forces `f`.
+    #[inline(always)]
+    fn write_derivatives(&self, x: &[f64], f: &Forces, dx: &mut [f64]) {
+        dx[0] = x[1];
+        dx[1] = f.suspension / self.corner.sprung_mass;
+        dx[2] = x[3];
+        dx[3] = (f.tire - f.suspension) / self.unsprung_mass;
+    }
 }
 
 impl Model for QuarterCar2Dof {
@@ -163,16 +172,17 @@ The road under the tire is the road_height input plus the built-in test road (a 
     }
 
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
-        let f = self.forces(x, self.corner.road.at(t));
-        dx[0] = x[1];
-        dx[1] = f.suspension / self.corner.sprung_mass;
-        dx[2] = x[3];
-        dx[3] = (f.tire - f.suspension) / self.unsprung_mass;
+        self.write_derivatives(x, &self.forces(x, self.corner.road.at(t)), dx);
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {
+        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
+    }
+
+    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
         let road = self.corner.road.at(t);
         let f = self.forces(x, road);
+        self.write_derivatives(x, &f, dx);
         self.corner.road.total_height = road.0;
         self.corner.record_body(x[0], x[1], x[0] - x[2], x[1] - x[3]);
         self.wheel_displacement = x[2];
@@ -181,5 +191,6 @@ The road under the tire is the road_height input plus the built-in test road (a 
         self.tire_deflection = x[2] - road.0;
         self.dynamic_tire_load = f.tire;
         self.tire_load = (self.corner.sprung_mass + self.unsprung_mass) * STANDARD_GRAVITY + f.tire;
+        true
     }
 }
