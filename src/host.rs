@@ -406,9 +406,18 @@ impl Fmu {
 
     /// Value references of every Real output.
     pub fn outputs(&self) -> Vec<u32> {
+        self.reals("output")
+    }
+
+    /// Value references of every Real input.
+    pub fn inputs(&self) -> Vec<u32> {
+        self.reals("input")
+    }
+
+    fn reals(&self, causality: &str) -> Vec<u32> {
         self.variables
             .iter()
-            .filter(|v| v.causality == "output" && v.type_name == "Real")
+            .filter(|v| v.causality == causality && v.type_name == "Real")
             .map(|v| v.value_reference)
             .collect()
     }

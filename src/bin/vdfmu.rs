@@ -22,14 +22,15 @@ const USAGE: &str = "usage:
   vdfmu describe MODEL                      variables with causality, unit, default, description
   vdfmu write-descriptions [--out DIR]      write modelDescription/<Model>.xml (committed copies)
   vdfmu bench [--dist DIR] [--only NAME[,NAME]] [--steps N] [--repeats N] [--floor FMU] [--peer FMU]
-              [--instructions]
+              [--instructions] [--set-inputs]
                                             ns per fmi2DoStep (h = 1 ms) with and without reading every
                                             Real output, real-time factor, issue 12's target; --floor
                                             and --peer add a C no-op FMU and a PythonFMU quarter car
                                             (scripts/bench.sh builds both); --steps caps the steps of
                                             one repetition (default: about 250 ms of them);
                                             --instructions adds instructions per step inside
-                                            fmi2DoStep and fmi2GetReal, counted by valgrind's callgrind
+                                            fmi2DoStep and fmi2GetReal, counted by valgrind's callgrind;
+                                            --set-inputs sets every Real input before each step (coupled)
   vdfmu cycle FMU [--times N] [--steps N]   load, run and unload FMU N times, printing resident memory (leak checks)
   vdfmu trace FMU [--unpack-dir DIR] [--resource-uri URI] [--state-at K --state-out FILE]
                   [--resume FILE --from K]

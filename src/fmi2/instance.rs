@@ -274,6 +274,11 @@ pub struct Instance<M: Model> {
     /// (meaningful while `outputs_valid`).
     derivatives_valid: bool,
     derivatives_at: f64,
+    /// Whether the next output evaluation also asks the model for the derivatives (for the next
+    /// step's first stage), and whether the last one got them: a master that sets inputs between
+    /// reading the outputs and the next step makes them useless, and then they are not asked for.
+    offer_first_stage: bool,
+    first_stage_offered: bool,
     pub(super) rk4: Rk4,
     pub(super) dopri5: Dopri5,
     pub(super) x_before_substep: Vec<f64>,
@@ -331,6 +336,8 @@ impl<M: Model> Instance<M> {
             counted: Cell::new(None),
             derivatives_valid: false,
             derivatives_at: f64::NAN,
+            offer_first_stage: true,
+            first_stage_offered: false,
             rk4: Rk4::new(M::STATES),
             dopri5: Dopri5::new(M::STATES),
             x_before_substep: vec![0.0; M::STATES],
@@ -493,8 +500,15 @@ impl<M: Model> Instance<M> {
             self.data.model.initialize(&mut self.data.x);
         }
         let t = self.evaluation_time();
-        self.derivatives_valid = self.data.model.outputs_and_derivatives(t, &self.data.x, &mut self.data.dx);
-        self.derivatives_at = t;
+        if M::STATES > 0 && self.offer_first_stage {
+            let model = &mut self.data.model;
+            self.derivatives_valid = model.outputs_and_derivatives(t, &self.data.x, &mut self.data.dx);
+            (self.derivatives_at, self.first_stage_offered) = (t, self.derivatives_valid);
+        } else {
+            // Without states there is no first stage to offer.
+            self.data.model.outputs(t, &self.data.x);
+            self.derivatives_valid = false;
+        }
         self.outputs_valid = true;
         Ok(())
     }
@@ -895,9 +909,7 @@ impl<M: Model> Instance<M> {
     /// Models without continuous states skip the ticks and only visit their breakpoints.
     /// A steady step passes its substep ends in `run`: they hold until the discrete logic runs.
     fn integrate(&mut self, start: f64, end: f64, mut run: Option<TickRun>) -> Outcome {
-        // The derivatives that the outputs read since the last step left at its first stage's point.
-        let first_stage_known =
-            self.outputs_valid && self.derivatives_valid && self.derivatives_at == start.next_up();
+        let first_stage_known = M::STATES > 0 && self.first_stage_known(start);
         self.states_changed();
         if M::STATES == 0 && run.is_some() {
             // Without states and with no breakpoint before the end, nothing happens until then.
@@ -961,6 +973,21 @@ impl<M: Model> Instance<M> {
             t = next;
         }
         Ok(())
+    }
+
+    /// Whether `data.dx` holds the first stage of a step from `start`: the derivatives that the
+    /// outputs read since the last step computed on the way, with nothing changed since. Decides
+    /// whether the next output evaluation offers them again.
+    fn first_stage_known(&mut self, start: f64) -> bool {
+        let known = self.outputs_valid && self.derivatives_valid && self.derivatives_at == start.next_up();
+        if self.first_stage_offered {
+            // Offered: offered again if they served this step.
+            (self.offer_first_stage, self.first_stage_offered) = (known, false);
+        } else if self.outputs_valid {
+            // Read without them, and nothing changed since: they would have served.
+            self.offer_first_stage = true;
+        }
+        known
     }
 
     // The messages of `integrate`, out of line: their formatting would otherwise be set up before
@@ -1291,9 +1318,10 @@ mod tests {
     }
 
     /// The derivatives that the outputs read after a step give on the way are the next step's first
-    /// stage: RK4 evaluates the model 3 times per substep instead of 4, with the same states bit for
-    /// bit as an instance whose outputs are never read, for both solvers. An input set in between
-    /// makes the step evaluate its first stage again.
+    /// stage: RK4 evaluates the model 3 times per substep instead of 4 (dopri5 6 instead of 7), with
+    /// the same states bit for bit as an instance whose outputs are never read. An input set between
+    /// the reading and the step makes that step evaluate its first stage, and the next one too: the
+    /// offer is withdrawn once it was wasted, and renewed after a reading that nothing changed.
     #[test]
     fn outputs_read_after_a_step_give_the_next_first_stage() {
         for (solver, evaluations_per_step) in [(1, 4), (2, 7)] {
@@ -1305,7 +1333,7 @@ mod tests {
             }
             let mut t = 0.0;
             for step in 0..20 {
-                let input_set = step % 5 == 4;
+                let (input_set, input_set_before) = (step % 5 == 4, step % 5 == 0);
                 if input_set {
                     reading.set(&[vr("unread")], "Real", |_| Value::Real(1.0)).unwrap();
                 }
@@ -1313,8 +1341,10 @@ mod tests {
                 reading.do_step(t, 1e-3).unwrap();
                 blind.do_step(t, 1e-3).unwrap();
                 let evaluations = reading.data.model.evaluations.get() - before;
-                if step > 0 {
-                    let expected = evaluations_per_step - u32::from(!input_set);
+                // Step 0 starts at what Growth calls a breakpoint (it answers 0 before t = 0), where the
+                // inputs are sampled anew, which wastes the offer of the outputs read at initialization.
+                if step > 1 {
+                    let expected = evaluations_per_step - u32::from(!input_set && !input_set_before);
                     assert_eq!(evaluations, expected, "solver {solver}, step {step}");
                 }
                 let mut read = [0.0];

@@ -53,6 +53,22 @@ pub(crate) const fn join_states<const N: usize>(groups: &[&[StateVariable]]) -> 
     joined
 }
 
+/// The `Model` output methods of a model whose inherent `outputs_at(t, x, derivatives)` computes
+/// the outputs and, where `derivatives` is Some, writes dx/dt there on the way.
+macro_rules! outputs_with_derivatives {
+    () => {
+        fn outputs(&mut self, t: f64, x: &[f64]) {
+            self.outputs_at(t, x, None);
+        }
+
+        fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
+            self.outputs_at(t, x, Some(dx));
+            true
+        }
+    };
+}
+pub(crate) use outputs_with_derivatives;
+
 /// Calls the macro `$callback` with every model of the project as `Type => "crate_name"` (the cdylib
 /// crate under fmu/), in the order the documentation lists them: the one list that the registry and
 /// the tests that need each model's type iterate. Adding a model = one line here.

@@ -5,7 +5,9 @@
 //! a multiple of the floor's and how much faster QuarterCar2Dof is than the peer, and checks that
 //! the peer computes the same body acceleration. With `--instructions` it also counts, under
 //! valgrind's callgrind, the instructions per step inside fmi2DoStep and fmi2GetReal: a figure that
-//! other processes on the machine cannot disturb. Timings are printed, never asserted.
+//! other processes on the machine cannot disturb. With `--set-inputs` every Real input is set (to
+//! the value it has after initialization) before each step, as a master coupling the FMU does: the
+//! cost of a coupled step. Timings are printed, never asserted.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -133,25 +135,52 @@ struct Timing {
 /// decays into subnormal numbers, which cost far more per operation than the normal ones.
 const RUN_STEPS: usize = 10_000;
 
-/// `steps` steps in runs of at most [`RUN_STEPS`], reading every Real output after each step if
-/// `read`; returns CPU ns per step.
-fn timed_steps(fmu: &Fmu, steps: usize, read: bool) -> Result<f64, String> {
+/// What a timed step does besides fmi2DoStep.
+#[derive(Clone, Copy)]
+struct Calls {
+    /// fmi2GetReal of every Real output after the step.
+    read: bool,
+    /// fmi2SetReal of every Real input before the step (`--set-inputs`).
+    set_inputs: bool,
+}
+
+/// `steps` steps in runs of at most [`RUN_STEPS`], with the `calls` around each; returns CPU ns per
+/// step.
+fn timed_steps(fmu: &Fmu, steps: usize, calls: Calls) -> Result<f64, String> {
     let outputs = fmu.outputs();
-    let mut values = vec![0.0; outputs.len()];
+    let inputs = if calls.set_inputs { fmu.inputs() } else { Vec::new() };
+    let (mut values, mut held) = (vec![0.0; outputs.len()], vec![0.0; inputs.len()]);
     let (mut left, mut seconds) = (steps, 0.0);
     while left > 0 {
         let n = left.min(RUN_STEPS);
         let mut slave = fmu.instantiate("bench", false)?;
         slave.initialize(0.0, None)?;
+        slave.get_real(&inputs, &mut held)?;
         let start = cpu_seconds();
-        if read {
-            for k in 0..n {
-                slave.do_step(k as f64 * H, H)?;
-                slave.get_real(&outputs, &mut values)?;
+        match calls {
+            Calls { read: true, set_inputs: true } => {
+                for k in 0..n {
+                    slave.set_real(&inputs, &held)?;
+                    slave.do_step(k as f64 * H, H)?;
+                    slave.get_real(&outputs, &mut values)?;
+                }
             }
-        } else {
-            for k in 0..n {
-                slave.do_step(k as f64 * H, H)?;
+            Calls { read: true, set_inputs: false } => {
+                for k in 0..n {
+                    slave.do_step(k as f64 * H, H)?;
+                    slave.get_real(&outputs, &mut values)?;
+                }
+            }
+            Calls { read: false, set_inputs: true } => {
+                for k in 0..n {
+                    slave.set_real(&inputs, &held)?;
+                    slave.do_step(k as f64 * H, H)?;
+                }
+            }
+            Calls { read: false, set_inputs: false } => {
+                for k in 0..n {
+                    slave.do_step(k as f64 * H, H)?;
+                }
             }
         }
         seconds += cpu_seconds() - start;
@@ -162,10 +191,11 @@ fn timed_steps(fmu: &Fmu, steps: usize, read: bool) -> Result<f64, String> {
 
 /// Warm-up, then the best of `repeats` repetitions with and without reading outputs, alternating.
 /// `max_steps` caps the steps of one repetition (None: as many as fill [`REPETITION`]).
-fn measure(fmu: &Fmu, max_steps: Option<usize>, repeats: usize) -> Result<Timing, String> {
+fn measure(fmu: &Fmu, max_steps: Option<usize>, repeats: usize, set_inputs: bool) -> Result<Timing, String> {
+    let (read, without_reading) = (Calls { read: true, set_inputs }, Calls { read: false, set_inputs });
     let (start, mut warmed) = (cpu_seconds(), 0);
     while cpu_seconds() - start < WARM_UP.as_secs_f64() || warmed < MIN_STEPS {
-        timed_steps(fmu, MIN_STEPS, true)?;
+        timed_steps(fmu, MIN_STEPS, read)?;
         warmed += MIN_STEPS;
     }
     let per_step = (cpu_seconds() - start) / warmed as f64;
@@ -173,8 +203,8 @@ fn measure(fmu: &Fmu, max_steps: Option<usize>, repeats: usize) -> Result<Timing
     let steps = max_steps.map_or(fill, |max| fill.min(max));
     let (mut with_outputs, mut without_outputs) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..repeats {
-        with_outputs = with_outputs.min(timed_steps(fmu, steps, true)?);
-        without_outputs = without_outputs.min(timed_steps(fmu, steps, false)?);
+        with_outputs = with_outputs.min(timed_steps(fmu, steps, read)?);
+        without_outputs = without_outputs.min(timed_steps(fmu, steps, without_reading)?);
     }
     Ok(Timing { with_outputs, without_outputs, instructions: None, steps, outputs: fmu.outputs().len() })
 }
@@ -182,7 +212,7 @@ fn measure(fmu: &Fmu, max_steps: Option<usize>, repeats: usize) -> Result<Timing
 /// Instructions per step, outputs read, inside fmi2DoStep and fmi2GetReal over one run of
 /// [`RUN_STEPS`] (or `max_steps`) from t = 0: this program run again under callgrind with
 /// `--count-steps`, collecting only inside those two functions.
-fn count_instructions(fmu: &Path, max_steps: Option<usize>) -> Result<f64, String> {
+fn count_instructions(fmu: &Path, max_steps: Option<usize>, set_inputs: bool) -> Result<f64, String> {
     let steps = max_steps.map_or(RUN_STEPS, |max| max.min(RUN_STEPS));
     let out = std::env::temp_dir().join(format!("vdfmu-callgrind-{}.out", std::process::id()));
     let program = std::env::current_exe().map_err(|e| format!("this program's path: {e}"))?;
@@ -193,6 +223,7 @@ fn count_instructions(fmu: &Path, max_steps: Option<usize>) -> Result<f64, Strin
         .args(["bench", "--count-steps"])
         .arg(fmu)
         .args(["--steps", &steps.to_string()])
+        .args(set_inputs.then_some("--set-inputs"))
         .output()
         .map_err(|e| format!("valgrind (needed by --instructions) did not start: {e}"))?;
     let text = std::fs::read_to_string(&out);
@@ -269,20 +300,22 @@ fn number(args: &[String], name: &str) -> Result<Option<usize>, String> {
 }
 
 /// `vdfmu bench [--dist DIR] [--only NAME[,NAME]] [--steps N] [--repeats N] [--floor FMU] [--peer FMU]
-/// [--instructions]`
+/// [--instructions] [--set-inputs]`
 pub fn run_bench(args: &[String]) -> Result<(), String> {
     let max_steps = number(args, "--steps")?;
     let repeats = number(args, "--repeats")?.unwrap_or(REPEATS).max(1);
+    let set_inputs = args.iter().any(|a| a == "--set-inputs");
     if let Some(counted) = option(args, "--count-steps") {
         // The run that count_instructions profiles.
         let steps = max_steps.unwrap_or(RUN_STEPS);
-        return timed_steps(&Fmu::open(Path::new(counted))?, steps, true).map(drop);
+        return timed_steps(&Fmu::open(Path::new(counted))?, steps, Calls { read: true, set_inputs })
+            .map(drop);
     }
     let dist = PathBuf::from(option(args, "--dist").unwrap_or("dist"));
     let count = args.iter().any(|a| a == "--instructions");
     let timing = |fmu: &Fmu, path: &Path| -> Result<Timing, String> {
-        let instructions = count.then(|| count_instructions(path, max_steps)).transpose()?;
-        Ok(Timing { instructions, ..measure(fmu, max_steps, repeats)? })
+        let instructions = count.then(|| count_instructions(path, max_steps, set_inputs)).transpose()?;
+        Ok(Timing { instructions, ..measure(fmu, max_steps, repeats, set_inputs)? })
     };
     let only: Option<Vec<&str>> = option(args, "--only").map(|list| list.split(',').collect());
     let chosen = |entry: &vdfmu::models::Entry, name: &str| {
@@ -310,11 +343,12 @@ pub fn run_bench(args: &[String]) -> Result<(), String> {
     println!(
         "CPU time per fmi2DoStep at h = {} ms, library loaded with dlopen; best of {repeats} repetitions \
          after a {} ms warm-up; each repetition runs the steps in the last column (about {} ms of CPU) \
-         in runs of {} s from t = 0{}\n",
+         in runs of {} s from t = 0{}{}\n",
         H * 1e3,
         WARM_UP.as_millis(),
         REPETITION.as_millis(),
         RUN_STEPS as f64 * H,
+        if set_inputs { "; every Real input set before each step (--set-inputs)" } else { "" },
         if count {
             "; instructions per step: inside fmi2DoStep and fmi2GetReal (outputs read) over one such run \
              under valgrind's callgrind"

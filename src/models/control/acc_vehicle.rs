@@ -123,6 +123,21 @@ impl AccVehicle {
         &mut self.leader
     }
 
+    /// The outputs at (t, x), and in `derivatives` (if Some) dx/dt there, at the same operating point.
+    fn outputs_at(&mut self, t: f64, x: &[f64], derivatives: Option<&mut [f64]>) {
+        let (powertrain, pedals) = (&x[..POWERTRAIN_STATES], self.pedals());
+        match derivatives {
+            Some(dx) => {
+                self.powertrain.record(powertrain, pedals, Some(&mut dx[..POWERTRAIN_STATES]));
+                dx[LEADER_POSITION] = self.leader.speed();
+            }
+            None => self.powertrain.record(powertrain, pedals, None),
+        }
+        self.leader_in_lane = self.leader.present(t);
+        self.gap = if self.leader_in_lane { Self::gap_of(x) } else { self.held_gap };
+        self.leader.speed_total = self.leader.speed();
+    }
+
     /// Leader position minus ego distance in state `x` [m].
     fn gap_of(x: &[f64]) -> f64 {
         x[LEADER_POSITION] - Powertrain::distance(x)
@@ -241,18 +256,7 @@ Timing: the controller samples every 1/controller_rate seconds and publishes eac
         self.powertrain.indicators(&x[..POWERTRAIN_STATES], self.pedals(), z);
     }
 
-    fn outputs(&mut self, t: f64, x: &[f64]) {
-        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
-    }
-
-    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
-        self.powertrain.record(&x[..POWERTRAIN_STATES], self.pedals(), &mut dx[..POWERTRAIN_STATES]);
-        dx[LEADER_POSITION] = self.leader.speed();
-        self.leader_in_lane = self.leader.present(t);
-        self.gap = if self.leader_in_lane { Self::gap_of(x) } else { self.held_gap };
-        self.leader.speed_total = self.leader.speed();
-        true
-    }
+    crate::models::outputs_with_derivatives!();
 
     /// The gearbox acts on the commands held before the instant, then the controller publishes and
     /// samples, and the gearbox acts again on the commands it published (as a Powertrain FMU does at

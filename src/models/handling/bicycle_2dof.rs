@@ -30,6 +30,15 @@ impl Bicycle2Dof {
         self.vehicle.forces(t, x[0], x[1], &self.vehicle.static_tire_loads())
     }
 
+    /// The outputs at (t, x), and in `derivatives` (if Some) dx/dt there, from the same forces.
+    fn outputs_at(&mut self, t: f64, x: &[f64], derivatives: Option<&mut [f64]>) {
+        let f = self.forces(t, x);
+        if let Some(dx) = derivatives {
+            self.write_derivatives(x, &f, dx);
+        }
+        self.vehicle.record(&f, x[0], x[1], &x[2..5], f.lateral / self.vehicle.mass);
+    }
+
     /// dx of the states x under the forces `f`.
     #[inline(always)]
     fn write_derivatives(&self, x: &[f64], f: &PlanarForces, dx: &mut [f64]) {
@@ -90,14 +99,5 @@ Calculated parameters (steady-state handling, reference sheet 4.3; they follow v
         self.write_derivatives(x, &self.forces(t, x), dx);
     }
 
-    fn outputs(&mut self, t: f64, x: &[f64]) {
-        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
-    }
-
-    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
-        let f = self.forces(t, x);
-        self.write_derivatives(x, &f, dx);
-        self.vehicle.record(&f, x[0], x[1], &x[2..5], f.lateral / self.vehicle.mass);
-        true
-    }
+    crate::models::outputs_with_derivatives!();
 }

@@ -74,6 +74,23 @@ impl KinematicBicycle {
         &mut self.path
     }
 
+    /// The outputs at (t, x), and in `derivatives` (if Some) dx/dt there, from the same motion.
+    fn outputs_at(&mut self, t: f64, x: &[f64], derivatives: Option<&mut [f64]>) {
+        let motion = self.motion(t);
+        if let Some(dx) = derivatives {
+            self.write_derivatives(x, &motion.geometry, dx);
+        }
+        let Motion { steer, geometry: Geometry { sideslip_angle, curvature, .. } } = motion;
+        let limit = self.turn_radius_limit;
+        self.steering.road_wheel_angle = steer;
+        self.sideslip_angle = sideslip_angle;
+        self.path_curvature = curvature;
+        self.yaw_rate = self.vehicle_speed * curvature;
+        self.turn_radius =
+            if curvature.abs() * limit > 1.0 { 1.0 / curvature } else { limit.copysign(curvature) };
+        self.path.record(x);
+    }
+
     /// dx of the path states x on the `geometry` at the vehicle speed.
     #[inline(always)]
     fn write_derivatives(&self, x: &[f64], geometry: &Geometry, dx: &mut [f64]) {
@@ -169,22 +186,5 @@ Steering: the front road-wheel angle is steer_angle + handwheel_angle/steering_r
         self.write_derivatives(x, &self.motion(t).geometry, dx);
     }
 
-    fn outputs(&mut self, t: f64, x: &[f64]) {
-        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
-    }
-
-    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
-        let motion = self.motion(t);
-        self.write_derivatives(x, &motion.geometry, dx);
-        let Motion { steer, geometry: Geometry { sideslip_angle, curvature, .. } } = motion;
-        let limit = self.turn_radius_limit;
-        self.steering.road_wheel_angle = steer;
-        self.sideslip_angle = sideslip_angle;
-        self.path_curvature = curvature;
-        self.yaw_rate = self.vehicle_speed * curvature;
-        self.turn_radius =
-            if curvature.abs() * limit > 1.0 { 1.0 / curvature } else { limit.copysign(curvature) };
-        self.path.record(x);
-        true
-    }
+    crate::models::outputs_with_derivatives!();
 }

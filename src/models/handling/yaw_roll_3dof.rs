@@ -248,6 +248,22 @@ impl YawRoll3Dof {
         [split(static_loads[0], front), split(static_loads[1], rear)]
     }
 
+    /// The outputs at (t, x), and in `derivatives` (if Some) dx/dt there, from the same accelerations.
+    fn outputs_at(&mut self, t: f64, x: &[f64], derivatives: Option<&mut [f64]>) {
+        let (a, f, loads) = self.accelerations(t, x);
+        if let Some(dx) = derivatives {
+            self.write_derivatives(x, &a, &f, dx);
+        }
+        self.vehicle.record(&f, x[0], x[1], &x[4..7], a.lateral);
+        self.roll_angle = x[2];
+        self.roll_rate = x[3];
+        self.roll_acceleration = a.roll;
+        for (axle, loads) in [&mut self.front, &mut self.rear].into_iter().zip(loads) {
+            axle.tire_loads = loads;
+            axle.load_transfer = 0.5 * (loads[0] - loads[1]);
+        }
+    }
+
     /// dx of the states x under the accelerations `a` and forces `f`.
     #[inline(always)]
     fn write_derivatives(&self, x: &[f64], a: &Accelerations, f: &PlanarForces, dx: &mut [f64]) {
@@ -418,21 +434,5 @@ Steering, speed and disturbances as in Bicycle2Dof: the default experiment is th
         self.write_derivatives(x, &a, &f, dx);
     }
 
-    fn outputs(&mut self, t: f64, x: &[f64]) {
-        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
-    }
-
-    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
-        let (a, f, loads) = self.accelerations(t, x);
-        self.write_derivatives(x, &a, &f, dx);
-        self.vehicle.record(&f, x[0], x[1], &x[4..7], a.lateral);
-        self.roll_angle = x[2];
-        self.roll_rate = x[3];
-        self.roll_acceleration = a.roll;
-        for (axle, loads) in [&mut self.front, &mut self.rear].into_iter().zip(loads) {
-            axle.tire_loads = loads;
-            axle.load_transfer = 0.5 * (loads[0] - loads[1]);
-        }
-        true
-    }
+    crate::models::outputs_with_derivatives!();
 }

@@ -161,6 +161,30 @@ impl Longitudinal2Dof {
         }
     }
 
+    /// The outputs at (t, x), and in `derivatives` (if Some) dx/dt there, from the same forces.
+    fn outputs_at(&mut self, t: f64, x: &[f64], derivatives: Option<&mut [f64]>) {
+        let b = self.balance(t, x);
+        if let Some(dx) = derivatives {
+            let held = self.standstill.holds(Self::at_zero(x), b.conditions.held_at_rest);
+            self.write_derivatives(x, b.conditions.braking, (!held).then_some(&b), dx);
+        }
+        let c = &b.conditions;
+        // From the states alone (no holding check), so that the outputs feed no input through.
+        let at_rest = self.standstill.stopped || Self::at_zero(x);
+        self.vehicle_speed = x[SPEED];
+        self.wheel_speed = x[WHEEL_SPEED];
+        self.longitudinal_slip = c.slip;
+        self.tire_force = if at_rest { 0.0 } else { b.tire };
+        self.wheel_load = c.load;
+        self.rolling_resistance = b.rolling;
+        self.aerodynamic_drag = b.drag;
+        self.longitudinal_acceleration = if at_rest { 0.0 } else { self.acceleration(&b) };
+        self.deceleration = -self.longitudinal_acceleration;
+        self.applied_brake_torque = c.brake;
+        self.applied_brake_pressure = x[PRESSURE].max(0.0);
+        self.standstill.record(at_rest, &x[TRIP]);
+    }
+
     /// dx of the states x under the forces `balance`, None while the vehicle is held at rest.
     #[inline(always)]
     fn write_derivatives(&self, x: &[f64], braking: bool, balance: Option<&Balance>, dx: &mut [f64]) {
@@ -452,29 +476,5 @@ Built-in manoeuvre: test_brake applies test_brake_pressure (the example's PBmax)
         Standstill::reset_stopping(c.braking, &mut x[TRIP]);
     }
 
-    fn outputs(&mut self, t: f64, x: &[f64]) {
-        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
-    }
-
-    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
-        let b = self.balance(t, x);
-        let held = self.standstill.holds(Self::at_zero(x), b.conditions.held_at_rest);
-        self.write_derivatives(x, b.conditions.braking, (!held).then_some(&b), dx);
-        let c = &b.conditions;
-        // From the states alone (no holding check), so that the outputs feed no input through.
-        let at_rest = self.standstill.stopped || Self::at_zero(x);
-        self.vehicle_speed = x[SPEED];
-        self.wheel_speed = x[WHEEL_SPEED];
-        self.longitudinal_slip = c.slip;
-        self.tire_force = if at_rest { 0.0 } else { b.tire };
-        self.wheel_load = c.load;
-        self.rolling_resistance = b.rolling;
-        self.aerodynamic_drag = b.drag;
-        self.longitudinal_acceleration = if at_rest { 0.0 } else { self.acceleration(&b) };
-        self.deceleration = -self.longitudinal_acceleration;
-        self.applied_brake_torque = c.brake;
-        self.applied_brake_pressure = x[PRESSURE].max(0.0);
-        self.standstill.record(at_rest, &x[TRIP]);
-        true
-    }
+    crate::models::outputs_with_derivatives!();
 }

@@ -295,10 +295,17 @@ impl Powertrain {
         dx[DISTANCE] = x[VEHICLE_SPEED];
     }
 
-    /// Computes the outputs in state `x` with the pedals at `pedals`, and writes dx/dt there to `dx`.
-    pub fn record(&mut self, x: &[f64], pedals: Pedals, dx: &mut [f64]) {
+    /// Computes the outputs in state `x` with the pedals at `pedals`, and writes dx/dt there to
+    /// `derivatives` if Some.
+    pub fn record(&mut self, x: &[f64], pedals: Pedals, derivatives: Option<&mut [f64]>) {
         self.out = self.operating_point(x, pedals);
-        self.write_rates(x, &self.out, dx);
+        if let Some(dx) = derivatives {
+            self.write_rates(x, &self.out, dx);
+        }
+    }
+
+    fn outputs_at(&mut self, t: f64, x: &[f64], derivatives: Option<&mut [f64]>) {
+        self.record(x, self.driver_pedals(t), derivatives);
     }
 
     /// The discrete part at an instant `t` [s] (a breakpoint or a sign change of an event
@@ -575,14 +582,7 @@ Built-in test: test_throttle (60 %) is added to the throttle input from test_thr
         self.indicators(x, self.driver_pedals(t), z);
     }
 
-    fn outputs(&mut self, t: f64, x: &[f64]) {
-        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
-    }
-
-    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
-        self.record(x, self.driver_pedals(t), dx);
-        true
-    }
+    crate::models::outputs_with_derivatives!();
 
     fn discrete_update(&mut self, t: f64, x: &mut [f64]) {
         self.shift(t, x, self.driver_pedals(t));

@@ -431,12 +431,14 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
         Self::write_derivatives(&v, &a, dx);
     }
 
-    /// The outputs at (t, x), and in `dx` the derivatives there, which they compute on the way.
-    pub fn outputs(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
+    /// The outputs at (t, x), and in `derivatives` (if Some) dx/dt there, computed on the way.
+    pub fn outputs_at(&mut self, t: f64, x: &[f64], derivatives: Option<&mut [f64]>) {
         let (q, v) = Self::split(x);
         let road = self.road(t);
         let a = self.accelerations(&q, &v, &road);
-        Self::write_derivatives(&v, &a, dx);
+        if let Some(dx) = derivatives {
+            Self::write_derivatives(&v, &a, dx);
+        }
         let motion = |i: usize| Motion { displacement: q[i], velocity: v[i], acceleration: a[i] };
         self.bounce = motion(0);
         if let Some(i) = self.rotations.0 {
@@ -546,11 +548,11 @@ macro_rules! chassis_dynamics {
         }
 
         fn outputs(&mut self, t: f64, x: &[f64]) {
-            self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
+            self.$($path)+.outputs_at(t, x, None);
         }
 
         fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
-            self.$($path)+.outputs(t, x, dx);
+            self.$($path)+.outputs_at(t, x, Some(dx));
             true
         }
     };
@@ -740,7 +742,7 @@ mod tests {
         let moved: Vec<usize> = (0..14).filter(|&i| dx[i] != 0.0).collect();
         assert_eq!(moved, vec![7 + 5]);
         x[0] = 0.01;
-        c.outputs(0.0, &x, &mut dx);
+        c.outputs_at(0.0, &x, None);
         assert!(c.corners[0].suspension_travel > 0.0 && c.corners[2].tire_deflection < 0.0);
     }
 }

@@ -75,16 +75,9 @@ Calculated parameters: the natural frequency sqrt(k/m)/(2 pi) and damping ratio 
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {
-        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
-    }
-
-    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
         let c = &mut self.corner;
         let (road, road_rate) = c.road.at(t);
         c.road.total_height = road;
         c.record_body(x[0], x[1], x[0] - road, x[1] - road_rate);
-        dx[0] = x[1];
-        dx[1] = c.body_acceleration;
-        true
     }
 }

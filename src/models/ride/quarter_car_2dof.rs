@@ -77,6 +77,23 @@ impl QuarterCar2Dof {
         }
     }
 
+    /// The outputs at (t, x), and in `derivatives` (if Some) dx/dt there, from the same forces.
+    fn outputs_at(&mut self, t: f64, x: &[f64], derivatives: Option<&mut [f64]>) {
+        let road = self.corner.road.at(t);
+        let f = self.forces(x, road);
+        if let Some(dx) = derivatives {
+            self.write_derivatives(x, &f, dx);
+        }
+        self.corner.road.total_height = road.0;
+        self.corner.record_body(x[0], x[1], x[0] - x[2], x[1] - x[3]);
+        self.wheel_displacement = x[2];
+        self.wheel_velocity = x[3];
+        self.wheel_acceleration = (f.tire - f.suspension) / self.unsprung_mass;
+        self.tire_deflection = x[2] - road.0;
+        self.dynamic_tire_load = f.tire;
+        self.tire_load = (self.corner.sprung_mass + self.unsprung_mass) * STANDARD_GRAVITY + f.tire;
+    }
+
     /// dx = [z_s', z_s'', z_u', z_u''] of the states x under the forces `f`.
     #[inline(always)]
     fn write_derivatives(&self, x: &[f64], f: &Forces, dx: &mut [f64]) {
@@ -175,22 +192,5 @@ The road under the tire is the road_height input plus the built-in test road (a 
         self.write_derivatives(x, &self.forces(x, self.corner.road.at(t)), dx);
     }
 
-    fn outputs(&mut self, t: f64, x: &[f64]) {
-        self.outputs_and_derivatives(t, x, &mut [0.0; Self::STATES]);
-    }
-
-    fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
-        let road = self.corner.road.at(t);
-        let f = self.forces(x, road);
-        self.write_derivatives(x, &f, dx);
-        self.corner.road.total_height = road.0;
-        self.corner.record_body(x[0], x[1], x[0] - x[2], x[1] - x[3]);
-        self.wheel_displacement = x[2];
-        self.wheel_velocity = x[3];
-        self.wheel_acceleration = (f.tire - f.suspension) / self.unsprung_mass;
-        self.tire_deflection = x[2] - road.0;
-        self.dynamic_tire_load = f.tire;
-        self.tire_load = (self.corner.sprung_mass + self.unsprung_mass) * STANDARD_GRAVITY + f.tire;
-        true
-    }
+    crate::models::outputs_with_derivatives!();
 }
