@@ -1356,6 +1356,23 @@ mod tests {
         }
     }
 
+    /// Model Exchange: fmi2GetDerivatives takes the derivatives that the outputs computed on the way,
+    /// without evaluating the model's `derivatives` a second time, and they are x' = rate · x.
+    #[test]
+    fn model_exchange_derivatives_come_with_the_outputs() {
+        let (mut me, _) = initialized_as::<Growth>(Kind::ModelExchange, &[("rate", -3.0)], None);
+        me.enter_continuous_time_mode().unwrap();
+        for (i, x) in [0.5, 2.0, -1.0].into_iter().enumerate() {
+            me.set_time(0.1 * (i + 1) as f64).unwrap();
+            me.set_continuous_states(&[x]).unwrap();
+            let before = me.data.model.evaluations.get();
+            let mut dx = [0.0];
+            me.get_derivatives(&mut dx).unwrap();
+            assert_eq!(dx[0], -3.0 * x);
+            assert_eq!(me.data.model.evaluations.get(), before, "at x = {x}");
+        }
+    }
+
     fn initialized(scale: f64) -> (Instance<Growth>, impl Fn(&str) -> u32) {
         initialized_with(&[("scale", scale)])
     }
@@ -1365,6 +1382,14 @@ mod tests {
     }
 
     fn initialized_until<T: Model>(
+        parameters: &[(&str, f64)],
+        stop: Option<f64>,
+    ) -> (Instance<T>, impl Fn(&str) -> u32) {
+        initialized_as(Kind::CoSimulation, parameters, stop)
+    }
+
+    fn initialized_as<T: Model>(
+        kind: Kind,
         parameters: &[(&str, f64)],
         stop: Option<f64>,
     ) -> (Instance<T>, impl Fn(&str) -> u32) {
@@ -1379,7 +1404,7 @@ mod tests {
             component_environment: std::ptr::null_mut(),
         };
         let logger = Logger::new(&callbacks, c"test".into(), false);
-        let mut instance = Instance::new(info, Kind::CoSimulation, logger, None);
+        let mut instance = Instance::new(info, kind, logger, None);
         for &(name, value) in parameters {
             instance.set(&[reference(name)], "Real", |_| Value::Real(value)).unwrap();
         }
