@@ -53,16 +53,17 @@ pub(crate) const fn join_states<const N: usize>(groups: &[&[StateVariable]]) -> 
     joined
 }
 
-/// The `Model` output methods of a model whose inherent `outputs_at(t, x, derivatives)` computes
-/// the outputs and, where `derivatives` is Some, writes dx/dt there on the way.
+/// The `Model` output methods of a model whose `outputs_at(t, x, derivatives)` (its own, or that of
+/// the part at `self.$field…`) computes the outputs and, where `derivatives` is Some, writes dx/dt there
+/// on the way.
 macro_rules! outputs_with_derivatives {
-    () => {
+    ($($field:ident).*) => {
         fn outputs(&mut self, t: f64, x: &[f64]) {
-            self.outputs_at(t, x, None);
+            self$(.$field)*.outputs_at(t, x, None);
         }
 
         fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
-            self.outputs_at(t, x, Some(dx));
+            self$(.$field)*.outputs_at(t, x, Some(dx));
             true
         }
     };

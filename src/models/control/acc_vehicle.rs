@@ -124,14 +124,11 @@ impl AccVehicle {
     }
 
     /// The outputs at (t, x), and in `derivatives` (if Some) dx/dt there, at the same operating point.
-    fn outputs_at(&mut self, t: f64, x: &[f64], derivatives: Option<&mut [f64]>) {
-        let (powertrain, pedals) = (&x[..POWERTRAIN_STATES], self.pedals());
-        match derivatives {
-            Some(dx) => {
-                self.powertrain.record(powertrain, pedals, Some(&mut dx[..POWERTRAIN_STATES]));
-                dx[LEADER_POSITION] = self.leader.speed();
-            }
-            None => self.powertrain.record(powertrain, pedals, None),
+    fn outputs_at(&mut self, t: f64, x: &[f64], mut derivatives: Option<&mut [f64]>) {
+        let powertrain_rates = derivatives.as_deref_mut().map(|dx| &mut dx[..POWERTRAIN_STATES]);
+        self.powertrain.record(&x[..POWERTRAIN_STATES], self.pedals(), powertrain_rates);
+        if let Some(dx) = derivatives {
+            dx[LEADER_POSITION] = self.leader.speed();
         }
         self.leader_in_lane = self.leader.present(t);
         self.gap = if self.leader_in_lane { Self::gap_of(x) } else { self.held_gap };

@@ -547,14 +547,7 @@ macro_rules! chassis_dynamics {
             self.$($path)+.derivatives(t, x, dx);
         }
 
-        fn outputs(&mut self, t: f64, x: &[f64]) {
-            self.$($path)+.outputs_at(t, x, None);
-        }
-
-        fn outputs_and_derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> bool {
-            self.$($path)+.outputs_at(t, x, Some(dx));
-            true
-        }
+        crate::models::outputs_with_derivatives!($($path)+);
     };
 }
 pub(crate) use chassis_dynamics;
