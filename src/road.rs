@@ -114,6 +114,14 @@ pub struct Passage {
     end: f64,
 }
 
+impl Passage {
+    /// The passage from the earlier reach to the later end: outside it the test road is flat under
+    /// both wheels.
+    pub fn spanning(self, other: Passage) -> Passage {
+        Passage { reach: self.reach.min(other.reach), end: self.end.max(other.end) }
+    }
+}
+
 impl TestRoad {
     /// The passage of a wheel `behind` metres behind the front axle.
     pub fn passage(&self, behind: f64) -> Passage {
@@ -131,10 +139,11 @@ impl TestRoad {
     /// Which piece of the road applies is decided by comparing `t` with the very times
     /// [`next_breakpoint`](Self::next_breakpoint) reports, so that an integration substep ending or
     /// starting at a kink (and evaluated just inside the substep) always reads its own side.
-    pub fn during(&self, t: f64, Passage { reach, end }: Passage) -> (f64, f64) {
-        if self.shape == TestRoadShape::External || t < reach || t > end {
+    pub fn during(&self, t: f64, passage: Passage) -> (f64, f64) {
+        if self.is_flat(t, passage) {
             return (0.0, 0.0);
         }
+        let reach = passage.reach;
         let x = self.vehicle_speed * (t - reach);
         let v = self.vehicle_speed;
         let wave = |wavenumber: f64| {
@@ -146,6 +155,11 @@ impl TestRoad {
             TestRoadShape::Bump => wave(std::f64::consts::PI / self.length),
             TestRoadShape::Sine => wave(2.0 * std::f64::consts::PI / self.length),
         }
+    }
+
+    /// Whether the test road under a wheel of `passage` is flat at `t` [s]: height and rate zero.
+    pub fn is_flat(&self, t: f64, Passage { reach, end }: Passage) -> bool {
+        self.shape == TestRoadShape::External || t < reach || t > end
     }
 
     /// The first time after `t` [s] at which the test road under a wheel of `passage` has a kink or

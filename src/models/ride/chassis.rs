@@ -200,6 +200,8 @@ pub struct Chassis<const N: usize, const W: usize> {
     static_load: [f64; W],
     /// When each station passes the test road (its distance behind the front axle over the speed).
     passages: [Passage; W],
+    /// The span of all passages: outside it no station sees the test road.
+    passage_span: Passage,
     /// The share of the test road each station sees (`test_road_tracks` at its lateral position).
     test_road_gain: [f64; W],
 }
@@ -231,6 +233,7 @@ impl<const N: usize, const W: usize> Default for Chassis<N, W> {
             static_load: [0.0; W],
             test_road_gain: [0.0; W],
             passages: [Passage::default(); W],
+            passage_span: Passage::default(),
         }
     }
 }
@@ -345,6 +348,7 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
             self.test_road_gain[i] = self.tracks.gain(s.y);
             self.passages[i] = self.test_road.passage(front - s.x);
         }
+        self.passage_span = self.passages.into_iter().reduce(Passage::spanning).unwrap_or_default();
         for bar in bars {
             // Roll angle of the axle's suspension: (d_left − d_right) / track.
             let (left, right) = (&self.suspension[bar.left], &self.suspension[bar.right]);
@@ -375,8 +379,13 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
 
     /// Road height and rate under every station at time `t`: inputs plus the test road. Stations on
     /// one axle are the same distance behind the front axle and share one test-road evaluation (a
-    /// sine road's sin and cos).
+    /// sine road's sin and cos). Where the test road is flat under all of them, only the inputs
+    /// remain.
     fn road(&self, t: f64) -> (SVector<f64, W>, SVector<f64, W>) {
+        if self.test_road.is_flat(t, self.passage_span) {
+            let inputs = self.roads.each_ref().map(|road| road.plus((0.0, 0.0)));
+            return (SVector::from_fn(|i, _| inputs[i].0), SVector::from_fn(|i, _| inputs[i].1));
+        }
         let (mut height, mut rate) = (SVector::zeros(), SVector::zeros());
         let mut previous: Option<(Passage, (f64, f64))> = None;
         for i in 0..W {
