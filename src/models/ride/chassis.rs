@@ -20,6 +20,7 @@ use super::axle::{Body, CornerNames};
 use super::corner::Suspension;
 use super::modes::{modes, not_finite, Mode};
 use crate::model::{Lens, StateVariable, Variable};
+use crate::models::held::Held;
 use crate::road::{Passage, RoadInput, TestRoad, TestRoadTracks, SEVERAL_WHEELS};
 use crate::units::STANDARD_GRAVITY;
 use nalgebra::{DMatrix, SMatrix, SVector};
@@ -202,6 +203,8 @@ pub struct Chassis<const N: usize, const W: usize> {
     passages: [Passage; W],
     /// The span of all passages: outside it no station sees the test road.
     passage_span: Passage,
+    /// The test road last evaluated for each station, by time: RK4's two middle stages share one.
+    test_road_held: [Held<1, (f64, f64)>; W],
     /// The share of the test road each station sees (`test_road_tracks` at its lateral position).
     test_road_gain: [f64; W],
 }
@@ -234,6 +237,7 @@ impl<const N: usize, const W: usize> Default for Chassis<N, W> {
             test_road_gain: [0.0; W],
             passages: [Passage::default(); W],
             passage_span: Passage::default(),
+            test_road_held: std::array::from_fn(|_| Held::default()),
         }
     }
 }
@@ -349,6 +353,7 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
             self.passages[i] = self.test_road.passage(front - s.x);
         }
         self.passage_span = self.passages.into_iter().reduce(Passage::spanning).unwrap_or_default();
+        self.test_road_held = std::array::from_fn(|_| Held::default());
         for bar in bars {
             // Roll angle of the axle's suspension: (d_left − d_right) / track.
             let (left, right) = (&self.suspension[bar.left], &self.suspension[bar.right]);
@@ -392,7 +397,7 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
             let passage = self.passages[i];
             let (h, r) = match previous {
                 Some((same, road)) if same == passage => road,
-                _ => self.test_road.during(t, passage),
+                _ => self.test_road_held[i].of([t], |[t]| self.test_road.during(t, passage)),
             };
             previous = Some((passage, (h, r)));
             let gain = self.test_road_gain[i];
