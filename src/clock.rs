@@ -34,6 +34,31 @@ pub fn scale(a: f64, b: f64) -> f64 {
     }
 }
 
+/// The next f64 above `t`, as `f64::next_up`: where the integrator and the outputs read a right
+/// limit. For +0 and positive finite times, nearly every call, it is the next bit pattern, one
+/// addition instead of the general case's branches.
+#[inline(always)]
+pub fn just_after(t: f64) -> f64 {
+    let bits = t.to_bits();
+    if bits < f64::INFINITY.to_bits() {
+        f64::from_bits(bits + 1)
+    } else {
+        t.next_up()
+    }
+}
+
+/// The next f64 below `t`, as `f64::next_down`: where an integration stage reads a left limit.
+/// For positive times up to infinity it is the previous bit pattern.
+#[inline(always)]
+pub fn just_before(t: f64) -> f64 {
+    let bits = t.to_bits();
+    if bits.wrapping_sub(1) < f64::INFINITY.to_bits() {
+        f64::from_bits(bits - 1)
+    } else {
+        t.next_down()
+    }
+}
+
 /// A clock ticking at `origin + k period`, k an integer: tick times are computed from the count,
 /// never accumulated, so every master's grid meets the same ticks exactly.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -92,6 +117,19 @@ mod tests {
             assert!(!same_instant(t, f64::NAN) && !same_instant(f64::NAN, t), "{t}");
         }
         assert!(same_instant(f64::MAX, f64::MAX) && same_instant(-1e300, -1e300 * (1.0 + 1e-13)));
+    }
+
+    /// The fast paths agree with the standard library everywhere, signs, zeros, subnormals,
+    /// the ends of the range and NaN included.
+    #[test]
+    fn just_after_and_before_are_next_up_and_down() {
+        let specials =
+            [0.0, f64::MIN_POSITIVE, 5e-324, 1e-300, 0.5, 1.0, 0.7, 1e300, f64::MAX, f64::INFINITY];
+        let times = specials.iter().flat_map(|&t| [t, -t]).chain([f64::NAN, -f64::NAN]);
+        for t in times.chain((0..2000).map(|i| i as f64 * 1e-3)) {
+            assert_eq!(just_after(t).to_bits(), t.next_up().to_bits(), "{t:e}");
+            assert_eq!(just_before(t).to_bits(), t.next_down().to_bits(), "{t:e}");
+        }
     }
 
     #[test]

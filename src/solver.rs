@@ -1,5 +1,6 @@
 //! Integrators used inside fmi2DoStep.
 
+use crate::clock;
 use crate::fmi_enum;
 
 fmi_enum! {
@@ -67,7 +68,7 @@ impl Rk4 {
         let (k1, k2, k3, k4, stage) =
             (&mut k1[..n], &mut k2[..n], &mut k3[..n], &mut k4[..n], &mut stage[..n]);
         match first_stage {
-            FirstStage::Evaluate => f(t.next_up(), x, k1),
+            FirstStage::Evaluate => f(clock::just_after(t), x, k1),
             FirstStage::Given(known) => k1.copy_from_slice(&known[..n]),
             FirstStage::Kept => {}
         }
@@ -76,7 +77,7 @@ impl Rk4 {
         combine(stage, x, 0.5 * dt, k2);
         f(t + 0.5 * dt, stage, k3);
         combine(stage, x, dt, k3);
-        f((t + dt).next_down(), stage, k4);
+        f(clock::just_before(t + dt), stage, k4);
         for i in 0..n {
             x[i] += dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
         }
@@ -170,8 +171,8 @@ impl Dopri5 {
                 stage[i] = x[i] + dt * (0..s).map(|j| DP_A[s][j] * k[j][i]).sum::<f64>();
             }
             let time = match s {
-                0 => t.next_up(),
-                5 | 6 => (t + dt).next_down(),
+                0 => clock::just_after(t),
+                5 | 6 => clock::just_before(t + dt),
                 _ => t + DP_C[s] * dt,
             };
             f(time, stage, &mut k[s]);

@@ -73,7 +73,7 @@ impl<M: Model> Instance<M> {
         }
         self.data.discrete_time = t;
         self.data_changed();
-        self.remember_indicators(t.next_up());
+        self.remember_indicators(clock::just_after(t));
     }
 
     /// Whether an indicator at `t` has a sign other than the remembered one.
@@ -88,7 +88,7 @@ impl<M: Model> Instance<M> {
     /// Runs the discrete logic at `t` if inputs set since the last step changed an indicator's sign,
     /// and says whether it did; otherwise the indicators just evaluated become the reference.
     pub(super) fn input_event(&mut self, t: f64) -> bool {
-        let crossed = self.indicators_crossed(t.next_up());
+        let crossed = self.indicators_crossed(clock::just_after(t));
         if crossed {
             self.discrete_logic(t, false);
             self.event_with(|| format!("state event at t = {t} s from changed inputs"));
@@ -107,7 +107,7 @@ impl<M: Model> Instance<M> {
             return None;
         }
         // Inside the substep, as the integrator evaluates it: just before its end.
-        let inside = |t: f64| t.min(end.next_down());
+        let inside = |t: f64| t.min(clock::just_before(end));
         if !self.indicators_crossed(inside(end)) {
             std::mem::swap(&mut self.indicators, &mut self.indicators_now);
             return None;

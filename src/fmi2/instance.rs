@@ -465,7 +465,7 @@ impl<M: Model> Instance<M> {
             Kind::ModelExchange => Phase::EventMode,
         };
         self.data.discrete_time = self.data.time;
-        self.remember_indicators(self.data.time.next_up());
+        self.remember_indicators(clock::just_after(self.data.time));
         self.refresh()?;
         self.event("initialization done");
         Ok(())
@@ -521,7 +521,7 @@ impl<M: Model> Instance<M> {
     pub(super) fn evaluation_time(&self) -> f64 {
         let t = self.snap(self.data.time);
         if self.data.phase != Phase::ContinuousTimeMode || clock::same_instant(t, self.data.discrete_time) {
-            t.next_up()
+            clock::just_after(t)
         } else if self.is_breakpoint(t) {
             t - 2.0 * clock::resolution(t)
         } else {
@@ -979,7 +979,8 @@ impl<M: Model> Instance<M> {
     /// outputs read since the last step computed on the way, with nothing changed since. Decides
     /// whether the next output evaluation offers them again.
     fn first_stage_known(&mut self, start: f64) -> bool {
-        let known = self.outputs_valid && self.derivatives_valid && self.derivatives_at == start.next_up();
+        let known =
+            self.outputs_valid && self.derivatives_valid && self.derivatives_at == clock::just_after(start);
         if self.first_stage_offered {
             // Offered: offered again if they served this step.
             (self.offer_first_stage, self.first_stage_offered) = (known, false);
@@ -1204,7 +1205,7 @@ impl<M: Model> Instance<M> {
         }
         self.data.clone_from(snapshot);
         self.data_changed();
-        self.remember_indicators(self.data.time.next_up());
+        self.remember_indicators(clock::just_after(self.data.time));
         Ok(())
     }
 }

@@ -62,7 +62,7 @@ impl<M: Model> Instance<M> {
         let mut changed = false;
         let at_breakpoint = self.is_breakpoint(t);
         let time_event = at_breakpoint && !clock::same_instant(t, self.data.discrete_time);
-        if time_event || self.indicators_crossed(t.next_up()) {
+        if time_event || self.indicators_crossed(clock::just_after(t)) {
             self.x_before_substep.copy_from_slice(&self.data.x);
             self.discrete_logic(t, at_breakpoint);
             changed = self.data.x != self.x_before_substep;
@@ -70,7 +70,7 @@ impl<M: Model> Instance<M> {
                 self.event_with(|| format!("discrete event at t = {t} s changed the continuous states"));
             }
         } else {
-            self.remember_indicators(t.next_up());
+            self.remember_indicators(clock::just_after(t));
         }
         Ok(EventInfo {
             values_of_continuous_states_changed: changed,
