@@ -124,6 +124,22 @@ pub trait Model: Default + Clone + Send + 'static {
     /// iteration's warm start. Never a discrete decision: those belong in `discrete_update`.
     fn completed_step(&mut self, _t: f64, _x: &[f64]) {}
 
+    /// For a `LINEAR` model whose derivatives are x' = A x + g(t) with A fixed by the parameters:
+    /// A x, the derivatives with nothing but the states acting (no input, no built-in signal), and
+    /// true. Where the forcing g is held (`forcing_held`), a Co-Simulation RK4 substep of one
+    /// solver_max_step then takes one product with the RK4 transition matrix instead of four
+    /// evaluations (`solver::LinearRk4`). False (the default): RK4 runs stage by stage.
+    fn unforced_derivatives(&self, _x: &[f64], _dx: &mut [f64]) -> bool {
+        false
+    }
+
+    /// For a model with `unforced_derivatives`: whether its forcing g(t) = f(t, 0) is the same, bit for
+    /// bit, at every t in the open interval (start, end) [s]. Inputs are held over a step, so it is
+    /// where no built-in signal (a test road) varies.
+    fn forcing_held(&self, _start: f64, _end: f64) -> bool {
+        false
+    }
+
     /// An upper estimate of the fastest decay rate [1/s] of the dynamics at (t, x), the largest
     /// |eigenvalue| of their stiff part. Co-Simulation's RK4 splits a substep into equal parts of at
     /// most `solver::STIFF_RATE_STEP` / rate, so that a model stiff only in some regime (a wheel's

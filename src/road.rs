@@ -162,6 +162,12 @@ impl TestRoad {
         self.shape == TestRoadShape::External || t < reach || t > end
     }
 
+    /// Whether the test road under a wheel of `passage` is flat throughout the open interval
+    /// (start, end) [s]: the interval ends before the wheel reaches it or starts after it passed.
+    pub fn is_flat_during(&self, start: f64, end: f64, Passage { reach, end: passed }: Passage) -> bool {
+        self.shape == TestRoadShape::External || end <= reach || start >= passed
+    }
+
     /// The first time after `t` [s] at which the test road under a wheel of `passage` has a kink or
     /// a jump.
     pub fn next_breakpoint(&self, t: f64, Passage { reach, end }: Passage) -> Option<f64> {
@@ -319,6 +325,12 @@ impl WheelRoad {
     /// The first time after `t` [s] where the test road has a kink or a jump.
     pub fn next_breakpoint(&self, t: f64) -> Option<f64> {
         self.test.next_breakpoint(t, self.passage)
+    }
+
+    /// Whether only the inputs act throughout the open interval (start, end) [s]: the test road is
+    /// flat there.
+    pub fn is_held_during(&self, start: f64, end: f64) -> bool {
+        self.test.is_flat_during(start, end, self.passage)
     }
 
     /// The road's inputs, test-road parameters and total-height output, for a model holding it at `outer`.

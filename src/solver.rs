@@ -84,6 +84,181 @@ impl Rk4 {
     }
 }
 
+/// RK4 substeps of a linear model x' = A x + g whose forcing g is held over the substep (the
+/// inputs are held over a communication step, and no built-in signal varies), in closed form.
+/// RK4 then reproduces the Taylor polynomials of degree four: with a = h A,
+///
+/// ```text
+/// x⁺ = Φ x + Γ g,   Φ = I + a S,   Γ = h S,   S = I + a/2 (I + a/3 (I + a/4))
+/// ```
+///
+/// the same polynomial as the four stages (equal up to rounding), as one product with Φ plus the
+/// offset Γ g, which holds while g does. Φ and Γ are for the substep clock's period, and only
+/// substeps from one tick to the next (the same instants, `clock::same_instant`) take them: which
+/// substeps do depends on the substep and the model alone, never on what ran before, so a restored
+/// FMU state continues bit for bit.
+#[derive(Debug, Clone, Default)]
+pub struct LinearRk4 {
+    /// Whether the model gives its unforced derivatives (`Model::unforced_derivatives`); None: not
+    /// asked yet.
+    available: Option<bool>,
+    /// The substep length [s] Φ and Γ are for; NaN: none.
+    dt: f64,
+    /// A, row-major.
+    rates: Vec<f64>,
+    /// Φ, row-major.
+    transition: Vec<f64>,
+    /// Γ, column-major: g has zeros wherever a state's rate is another state (q' = v), and the
+    /// columns of those entries are skipped.
+    forcing_gain: Vec<f64>,
+    /// Γ g for the forcing last evaluated, valid while `offset_known`.
+    offset: Vec<f64>,
+    offset_known: bool,
+    /// Scratch: g, the state before the substep (and the zero state), S.
+    forcing: Vec<f64>,
+    previous: Vec<f64>,
+    series: Vec<f64>,
+}
+
+impl LinearRk4 {
+    /// For `states` states (0 for a model that is not linear: nothing is allocated).
+    pub fn new(states: usize) -> Self {
+        let matrix = || vec![0.0; states * states];
+        LinearRk4 {
+            available: None,
+            dt: f64::NAN,
+            rates: matrix(),
+            transition: matrix(),
+            forcing_gain: matrix(),
+            offset: vec![0.0; states],
+            offset_known: false,
+            forcing: vec![0.0; states],
+            previous: vec![0.0; states],
+            series: matrix(),
+        }
+    }
+
+    /// The parameters may have changed: A, Φ and Γ are derived afresh when next needed.
+    pub fn forget(&mut self) {
+        (self.available, self.dt, self.offset_known) = (None, f64::NAN, false);
+    }
+
+    /// The inputs or the discrete state may have changed: g is evaluated afresh.
+    pub fn forcing_changed(&mut self) {
+        self.offset_known = false;
+    }
+
+    /// Advances `x` over a substep one `period` [s] long in closed form and returns true, if the
+    /// model gives `unforced(x, dx)`, dx = A x (as `Model::unforced_derivatives`); false leaves `x`
+    /// to RK4. `forcing(zero, g)` writes g, the derivatives at the zero state at a time inside the
+    /// substep.
+    #[inline(always)]
+    pub fn step(
+        &mut self,
+        period: f64,
+        x: &mut [f64],
+        unforced: impl Fn(&[f64], &mut [f64]) -> bool,
+        forcing: impl FnOnce(&[f64], &mut [f64]),
+    ) -> bool {
+        if period != self.dt && !self.prepare(period, unforced) {
+            return false;
+        }
+        let n = x.len();
+        let previous = &mut self.previous[..n];
+        if !self.offset_known {
+            previous.fill(0.0);
+            forcing(previous, &mut self.forcing[..n]);
+            let offset = &mut self.offset[..n];
+            offset.fill(0.0);
+            let columns = self.forcing_gain[..n * n].chunks_exact(n);
+            for (column, &g) in columns.zip(&self.forcing[..n]).filter(|(_, &g)| g != 0.0) {
+                offset.iter_mut().zip(column).for_each(|(o, gain)| *o += gain * g);
+            }
+            self.offset_known = true;
+        }
+        previous.copy_from_slice(x);
+        product(&self.transition[..n * n], previous, x);
+        for (xi, offset) in x.iter_mut().zip(&self.offset[..n]) {
+            *xi += offset;
+        }
+        true
+    }
+
+    /// Φ and Γ for substeps of `dt` from the model's A; false if it has none.
+    #[cold]
+    #[inline(never)]
+    fn prepare(&mut self, dt: f64, unforced: impl Fn(&[f64], &mut [f64]) -> bool) -> bool {
+        let n = self.offset.len();
+        if self.available.is_none() {
+            self.available = Some(n > 0 && self.measure_rates(unforced));
+        }
+        if self.available != Some(true) {
+            return false;
+        }
+        // a = h A, in `forcing_gain` until Γ replaces it; S by Horner's rule, from S = I.
+        let a = &mut self.forcing_gain;
+        a.iter_mut().zip(&self.rates).for_each(|(a, rate)| *a = dt * rate);
+        set_identity(&mut self.series, n);
+        for divisor in [4.0, 3.0, 2.0] {
+            // S ← I + (a / divisor) S
+            self.transition.copy_from_slice(&self.series);
+            matrix_product(a, &self.transition, &mut self.series, n);
+            self.series.iter_mut().for_each(|s| *s /= divisor);
+            add_identity(&mut self.series, n);
+        }
+        // Φ = I + a S, Γ = h S (transposed: column-major).
+        matrix_product(a, &self.series, &mut self.transition, n);
+        add_identity(&mut self.transition, n);
+        for i in 0..n {
+            (0..n).for_each(|j| self.forcing_gain[j * n + i] = dt * self.series[i * n + j]);
+        }
+        (self.dt, self.offset_known) = (dt, false);
+        true
+    }
+
+    /// A, column by column: column j is the unforced derivatives at the unit state e_j.
+    fn measure_rates(&mut self, unforced: impl Fn(&[f64], &mut [f64]) -> bool) -> bool {
+        let n = self.offset.len();
+        let (unit, column) = (&mut self.previous, &mut self.forcing);
+        for j in 0..n {
+            unit.fill(0.0);
+            unit[j] = 1.0;
+            if !unforced(unit, column) {
+                return false;
+            }
+            (0..n).for_each(|i| self.rates[i * n + j] = column[i]);
+        }
+        true
+    }
+}
+
+/// out = m v for a row-major square m.
+#[inline(always)]
+fn product(m: &[f64], v: &[f64], out: &mut [f64]) {
+    let n = v.len();
+    for (i, out) in out.iter_mut().enumerate() {
+        *out = m[i * n..(i + 1) * n].iter().zip(v).map(|(mij, vj)| mij * vj).sum();
+    }
+}
+
+/// out = a b for row-major n × n matrices.
+fn matrix_product(a: &[f64], b: &[f64], out: &mut [f64], n: usize) {
+    for i in 0..n {
+        for j in 0..n {
+            out[i * n + j] = (0..n).map(|k| a[i * n + k] * b[k * n + j]).sum();
+        }
+    }
+}
+
+fn set_identity(m: &mut [f64], n: usize) {
+    m.fill(0.0);
+    add_identity(m, n);
+}
+
+fn add_identity(m: &mut [f64], n: usize) {
+    (0..n).for_each(|i| m[i * n + i] += 1.0);
+}
+
 /// Largest rate × step [1] at which an RK4 substep is taken where the model reports a stiff rate
 /// (`Model::stiffness`). RK4 is stable for a real eigenvalue λ while |λ| h < 2.79; at |λ| h = 1.5 its
 /// amplification 1 − 1.5 + 1.125 − 0.5625 + 0.211 = 0.27 is near e^−1.5 = 0.22, so the stiff mode
@@ -218,6 +393,54 @@ mod tests {
         assert_eq!(x[0], 0.0);
         rk4.step(jump, 1.0, 0.5, &mut x, FirstStage::Evaluate);
         assert_eq!(x[0], 0.5);
+    }
+
+    /// A damped oscillator with a second, coupled mass under a constant force: the closed form is
+    /// RK4's four stages, up to rounding, over many substeps, and its offset follows the forcing.
+    #[test]
+    fn linear_rk4_is_rk4_in_closed_form() {
+        const A: [[f64; 4]; 4] = [
+            [0.0, 1.0, 0.0, 0.0],
+            [-80.0, -4.0, 80.0, 4.0],
+            [0.0, 0.0, 0.0, 1.0],
+            [1000.0, 50.0, -8000.0, -50.0],
+        ];
+        let unforced = |x: &[f64], dx: &mut [f64]| {
+            (0..4).for_each(|i| dx[i] = (0..4).map(|j| A[i][j] * x[j]).sum());
+            true
+        };
+        let mut g = [0.0, 3.0, 0.0, -700.0];
+        let forced = |g: [f64; 4]| {
+            move |_t: f64, x: &[f64], dx: &mut [f64]| {
+                unforced(x, dx);
+                (0..4).for_each(|i| dx[i] += g[i]);
+            }
+        };
+        let (mut rk4, mut linear) = (Rk4::new(4), LinearRk4::new(4));
+        let (mut stages, mut closed) = ([0.01, 0.0, -0.02, 0.5], [0.01, 0.0, -0.02, 0.5]);
+        let dt = 1e-3;
+        for step in 0..2000 {
+            if step == 1000 {
+                g[3] = 300.0;
+                linear.forcing_changed();
+            }
+            rk4.step(forced(g), step as f64 * dt, dt, &mut stages, FirstStage::Evaluate);
+            let f = forced(g);
+            assert!(linear.step(dt, &mut closed, unforced, |zero, dx| f(0.0, zero, dx)));
+            // Relative to the state's size: a component passing through zero keeps the rounding of the others.
+            let scale = stages.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+            for i in 0..4 {
+                assert!(
+                    (closed[i] - stages[i]).abs() < 1e-12 * scale,
+                    "step {step}, x[{i}]: {closed:?} {stages:?}"
+                );
+            }
+        }
+        // Without unforced derivatives nothing is taken, and x is left alone.
+        let mut none = LinearRk4::new(4);
+        let mut x = [1.0, 2.0, 3.0, 4.0];
+        assert!(!none.step(dt, &mut x, |_, _| false, |_, _| unreachable!()));
+        assert_eq!(x, [1.0, 2.0, 3.0, 4.0]);
     }
 
     /// Exponential decay over one step: the fifth-order result and a small error estimate.

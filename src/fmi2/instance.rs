@@ -11,7 +11,7 @@ use super::steady::TickRun;
 use super::ModelInfo;
 use crate::clock::{self, Clock};
 use crate::model::{Access, Causality, Model, Value, Variability, Variable, VariableSpec};
-use crate::solver::{step_factor, stiff_substep_end, Dopri5, FirstStage, Method, Rk4};
+use crate::solver::{step_factor, stiff_substep_end, Dopri5, FirstStage, LinearRk4, Method, Rk4};
 use std::cell::Cell;
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -280,6 +280,8 @@ pub struct Instance<M: Model> {
     offer_first_stage: bool,
     first_stage_offered: bool,
     pub(super) rk4: Rk4,
+    /// RK4 substeps in closed form, for a linear model whose forcing is held.
+    pub(super) linear_rk4: LinearRk4,
     pub(super) dopri5: Dopri5,
     pub(super) x_before_substep: Vec<f64>,
     pub(super) x_trial: Vec<f64>,
@@ -339,6 +341,7 @@ impl<M: Model> Instance<M> {
             offer_first_stage: true,
             first_stage_offered: false,
             rk4: Rk4::new(M::STATES),
+            linear_rk4: LinearRk4::new(if M::LINEAR { M::STATES } else { 0 }),
             dopri5: Dopri5::new(M::STATES),
             x_before_substep: vec![0.0; M::STATES],
             x_trial: vec![0.0; M::STATES],
@@ -358,6 +361,7 @@ impl<M: Model> Instance<M> {
     /// and breakpoints are derived afresh when next needed.
     pub(super) fn data_changed(&mut self) {
         self.states_changed();
+        self.linear_rk4.forcing_changed();
         self.breakpoints.set(None);
         self.snapped.set(None);
     }
@@ -442,7 +446,7 @@ impl<M: Model> Instance<M> {
     fn prepare(&mut self) -> Outcome {
         self.data.model.validate().map_err(|e| format!("invalid parameters: {e}"))?;
         self.data.model.load_resources(self.resources.as_deref())?;
-        self.data.model.update_parameters();
+        self.parameters_changed();
         self.data.model.initialize(&mut self.data.x);
         self.data_changed();
         Ok(())
@@ -480,11 +484,18 @@ impl<M: Model> Instance<M> {
     pub fn reset(&mut self) -> Outcome {
         self.require(NOT_FATAL)?;
         self.data = Snapshot::at_start(&self.info);
+        self.linear_rk4.forget();
         self.stop_time = None;
         self.start_time = 0.0;
         self.data_changed();
         self.event("reset to start values");
         Ok(())
+    }
+
+    /// Derives what the parameters fix, in the model and in the closed-form RK4.
+    fn parameters_changed(&mut self) {
+        self.data.model.update_parameters();
+        self.linear_rk4.forget();
     }
 
     /// Recomputes outputs after anything they depend on changed. Outputs are the values just after
@@ -733,7 +744,7 @@ impl<M: Model> Instance<M> {
                 self.data.model = previous;
                 return Err(format!("invalid parameters: {problem}; nothing was changed"));
             }
-            self.data.model.update_parameters();
+            self.parameters_changed();
             self.event("tunable parameters changed");
         }
         self.data_changed();
@@ -1051,8 +1062,20 @@ impl<M: Model> Instance<M> {
                 self.x_before_substep[..M::STATES].copy_from_slice(&self.data.x[..M::STATES]);
                 let model = &self.data.model;
                 let x = &mut self.data.x[..M::STATES];
-                let first_stage = Self::first_stage(first_stage_known, &self.data.dx);
-                self.rk4.step(|t, x, dx| model.derivatives(t, x, dx), start, end - start, x, first_stage);
+                let period = self.data.solver_max_step;
+                let closed_form = M::LINEAR
+                    && model.forcing_held(start, end)
+                    && clock::same_instant(start + period, end)
+                    && self.linear_rk4.step(
+                        period,
+                        x,
+                        |x, dx| model.unforced_derivatives(x, dx),
+                        |zero, forcing| model.derivatives(clock::just_after(start), zero, forcing),
+                    );
+                if !closed_form {
+                    let first_stage = Self::first_stage(first_stage_known, &self.data.dx);
+                    self.rk4.step(|t, x, dx| model.derivatives(t, x, dx), start, end - start, x, first_stage);
+                }
                 self.check_finite(start, end)?;
                 Ok(self.locate_crossing(start, end, locate))
             }
@@ -1204,6 +1227,7 @@ impl<M: Model> Instance<M> {
             ));
         }
         self.data.clone_from(snapshot);
+        self.linear_rk4.forget();
         self.data_changed();
         self.remember_indicators(clock::just_after(self.data.time));
         Ok(())

@@ -201,6 +201,35 @@ mod tests {
             let bits = |v: &[f64]| v.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&with_outputs), bits(&derivatives), "{id}: outputs_and_derivatives");
         }
+        // x' = A x + g: the unforced derivatives are the derivatives less those at the zero state,
+        // and where the forcing is held it reads the same at every time inside.
+        let mut unforced = vec![f64::NAN; M::STATES];
+        if snapshot.model.unforced_derivatives(&x, &mut unforced) {
+            assert!(M::LINEAR, "{id}: unforced derivatives, but not LINEAR");
+            let mut forcing = vec![0.0; M::STATES];
+            snapshot.model.derivatives(t, &vec![0.0; M::STATES], &mut forcing);
+            for i in 0..M::STATES {
+                let expected = derivatives[i] - forcing[i];
+                let scale = derivatives[i].abs().max(forcing[i].abs()).max(1.0);
+                assert!((unforced[i] - expected).abs() <= 1e-12 * scale, "{id}: unforced dx[{i}]");
+            }
+            // Over the default experiment in 1 ms windows: where the forcing is held, the derivatives
+            // at both ends of the window are the same bits (a window over the test road is not held).
+            let (mut first, mut last) = (vec![0.0; M::STATES], vec![0.0; M::STATES]);
+            let windows = ((experiment.stop_time - experiment.start_time) / 1e-3).round() as usize;
+            for k in 0..windows {
+                let start = experiment.start_time + k as f64 * 1e-3;
+                let end = start + 1e-3;
+                if snapshot.model.forcing_held(start, end) {
+                    snapshot.model.derivatives(start.next_up(), &x, &mut first);
+                    snapshot.model.derivatives(end.next_down(), &x, &mut last);
+                    assert_eq!(
+                        first, last,
+                        "{id}: the forcing is held over ({start}, {end}) s, but it changes"
+                    );
+                }
+            }
+        }
         for (state, &value) in states.iter().zip(&x) {
             if let Some(vr) = table.value_reference(state.name) {
                 let read = read(&info.access[vr], &table.variables[vr], &mut snapshot);

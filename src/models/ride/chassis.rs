@@ -445,6 +445,19 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
         Self::write_derivatives(&v, &a, dx);
     }
 
+    /// The derivatives with nothing but the states acting: q'' = −M⁻¹ (C q' + K q).
+    pub fn unforced_derivatives(&self, x: &[f64], dx: &mut [f64]) {
+        let (q, v) = Self::split(x);
+        let a = (-(self.damping * v) - self.stiffness * q).component_mul(&self.mass_inverse);
+        Self::write_derivatives(&v, &a, dx);
+    }
+
+    /// Whether the forcing (the road inputs and the roll moment, held over a step) is all that acts
+    /// throughout (start, end) [s]: the test road is flat under every station.
+    pub fn forcing_held(&self, start: f64, end: f64) -> bool {
+        self.test_road.is_flat_during(start, end, self.passage_span)
+    }
+
     /// The outputs at (t, x), and in `derivatives` (if Some) dx/dt there, computed on the way.
     pub fn outputs_at(&mut self, t: f64, x: &[f64], derivatives: Option<&mut [f64]>) {
         let (q, v) = Self::split(x);
@@ -559,6 +572,15 @@ macro_rules! chassis_dynamics {
 
         fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
             self.$($path)+.derivatives(t, x, dx);
+        }
+
+        fn unforced_derivatives(&self, x: &[f64], dx: &mut [f64]) -> bool {
+            self.$($path)+.unforced_derivatives(x, dx);
+            true
+        }
+
+        fn forcing_held(&self, start: f64, end: f64) -> bool {
+            self.$($path)+.forcing_held(start, end)
         }
 
         crate::models::outputs_with_derivatives!($($path)+);

@@ -20,6 +20,14 @@ impl QuarterCar1Dof {
         &mut self.corner
     }
 
+    /// dx = [z', z''] of the state x on the road (height [m], rate [m/s]).
+    fn write_derivatives(&self, x: &[f64], (road, road_rate): (f64, f64), dx: &mut [f64]) {
+        let c = &self.corner;
+        let (z, v) = (x[0], x[1]);
+        dx[0] = v;
+        dx[1] = c.suspension.force(z - road, v - road_rate) / c.sprung_mass;
+    }
+
     /// The body mode of the parameters (None if it is not finite).
     fn body_mode(&self) -> Option<Mode> {
         let c = &self.corner;
@@ -67,11 +75,17 @@ Calculated parameters: the natural frequency sqrt(k/m)/(2 pi) and damping ratio 
     }
 
     fn derivatives(&self, t: f64, x: &[f64], dx: &mut [f64]) {
-        let c = &self.corner;
-        let (z, v) = (x[0], x[1]);
-        let (road, road_rate) = c.road.at(t);
-        dx[0] = v;
-        dx[1] = c.suspension.force(z - road, v - road_rate) / c.sprung_mass;
+        self.write_derivatives(x, self.corner.road.at(t), dx);
+    }
+
+    /// On a flat road at rest: the suspension force of the states alone.
+    fn unforced_derivatives(&self, x: &[f64], dx: &mut [f64]) -> bool {
+        self.write_derivatives(x, (0.0, 0.0), dx);
+        true
+    }
+
+    fn forcing_held(&self, start: f64, end: f64) -> bool {
+        self.corner.road.is_held_during(start, end)
     }
 
     fn outputs(&mut self, t: f64, x: &[f64]) {

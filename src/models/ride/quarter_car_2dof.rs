@@ -192,5 +192,15 @@ The road under the tire is the road_height input plus the built-in test road (a 
         self.write_derivatives(x, &self.forces(x, self.corner.road.at(t)), dx);
     }
 
+    /// On a flat road at rest: the forces of the states alone.
+    fn unforced_derivatives(&self, x: &[f64], dx: &mut [f64]) -> bool {
+        self.write_derivatives(x, &self.forces(x, (0.0, 0.0)), dx);
+        true
+    }
+
+    fn forcing_held(&self, start: f64, end: f64) -> bool {
+        self.corner.road.is_held_during(start, end)
+    }
+
     crate::models::outputs_with_derivatives!();
 }
