@@ -920,7 +920,9 @@ impl<M: Model> Instance<M> {
     /// Models without continuous states skip the ticks and only visit their breakpoints.
     /// A steady step passes its substep ends in `run`: they hold until the discrete logic runs.
     fn integrate(&mut self, start: f64, end: f64, mut run: Option<TickRun>) -> Outcome {
-        let first_stage_known = M::STATES > 0 && self.first_stage_known(start);
+        // Whether the outputs were read at this point with nothing changed since (`states_changed`
+        // forgets it): then the first substep may take its first stage from them.
+        let outputs_read = self.outputs_valid;
         self.states_changed();
         if M::STATES == 0 && run.is_some() {
             // Without states and with no breakpoint before the end, nothing happens until then.
@@ -957,12 +959,9 @@ impl<M: Model> Instance<M> {
                 return self.too_many_substeps(t);
             }
             let locate = located < MAX_STATE_EVENTS_PER_SUBSTEP;
-            let first_stage_known = first_stage_known && t == start;
-            let crossing = if M::STATES > 0 {
-                self.integrate_substep(t, next, locate, first_stage_known)?
-            } else {
-                None
-            };
+            let first_of_step = (t == start).then_some(outputs_read);
+            let crossing =
+                if M::STATES > 0 { self.integrate_substep(t, next, locate, first_of_step)? } else { None };
             if M::STATES > 0 {
                 self.data.model.completed_step(crossing.unwrap_or(next), &self.data.x);
             }
@@ -986,20 +985,25 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Whether `data.dx` holds the first stage of a step from `start`: the derivatives that the
-    /// outputs read since the last step computed on the way, with nothing changed since. Decides
-    /// whether the next output evaluation offers them again.
-    fn first_stage_known(&mut self, start: f64) -> bool {
-        let known =
-            self.outputs_valid && self.derivatives_valid && self.derivatives_at == clock::just_after(start);
+    /// For the first substep of a step from `start` that evaluates its stages: whether `data.dx`
+    /// holds its first stage, the derivatives that the outputs read at this point (`outputs_read`)
+    /// computed on the way. Decides whether the next output evaluation offers them again.
+    fn first_stage_known(&mut self, start: f64, outputs_read: bool) -> bool {
+        let known = outputs_read && self.derivatives_valid && self.derivatives_at == clock::just_after(start);
         if self.first_stage_offered {
             // Offered: offered again if they served this step.
             (self.offer_first_stage, self.first_stage_offered) = (known, false);
-        } else if self.outputs_valid {
+        } else if outputs_read {
             // Read without them, and nothing changed since: they would have served.
             self.offer_first_stage = true;
         }
         known
+    }
+
+    /// For the first substep of a step that needs no stages (RK4 in closed form): the outputs' next
+    /// evaluation does not offer their derivatives.
+    fn first_stage_unused(&mut self) {
+        (self.offer_first_stage, self.first_stage_offered) = (false, false);
     }
 
     // The messages of `integrate`, out of line: their formatting would otherwise be set up before
@@ -1049,38 +1053,53 @@ impl<M: Model> Instance<M> {
     /// One substep (no longer than solver_max_step, without a breakpoint inside) with the chosen
     /// method; it ends early at the first sign change of an event indicator, whose time it returns.
     /// With `locate` false a sign change is not located: the substep ends at `end` as a crossing.
-    /// `first_stage_known`: `data.dx` holds the derivatives at (start⁺, x), the first stage.
+    /// `first_of_step`: Some for the first substep of a step, with whether the outputs were read
+    /// at its start (see `first_stage_known`).
     fn integrate_substep(
         &mut self,
         start: f64,
         end: f64,
         locate: bool,
-        first_stage_known: bool,
+        first_of_step: Option<bool>,
     ) -> Outcome<Option<f64>> {
         match self.data.solver {
             Method::Rk4 => {
                 self.x_before_substep[..M::STATES].copy_from_slice(&self.data.x[..M::STATES]);
-                let model = &self.data.model;
-                let x = &mut self.data.x[..M::STATES];
-                let period = self.data.solver_max_step;
-                let closed_form = M::LINEAR
-                    && model.forcing_held(start, end)
-                    && clock::same_instant(start + period, end)
-                    && self.linear_rk4.step(
-                        period,
-                        x,
-                        |x, dx| model.unforced_derivatives(x, dx),
-                        |zero, forcing| model.derivatives(clock::just_after(start), zero, forcing),
-                    );
-                if !closed_form {
-                    let first_stage = Self::first_stage(first_stage_known, &self.data.dx);
+                if self.closed_form_substep(start, end) {
+                    if first_of_step.is_some() {
+                        self.first_stage_unused();
+                    }
+                } else {
+                    let known = first_of_step.is_some_and(|read| self.first_stage_known(start, read));
+                    let model = &self.data.model;
+                    let x = &mut self.data.x[..M::STATES];
+                    let first_stage = Self::first_stage(known, &self.data.dx);
                     self.rk4.step(|t, x, dx| model.derivatives(t, x, dx), start, end - start, x, first_stage);
                 }
                 self.check_finite(start, end)?;
                 Ok(self.locate_crossing(start, end, locate))
             }
-            Method::Dopri5 => self.dopri5_substep(start, end, locate, first_stage_known),
+            Method::Dopri5 => {
+                let known = first_of_step.is_some_and(|read| self.first_stage_known(start, read));
+                self.dopri5_substep(start, end, locate, known)
+            }
         }
+    }
+
+    /// An RK4 substep of one solver_max_step of a linear model whose forcing is held, in closed
+    /// form (`solver::LinearRk4`); false if it is none, and the state is untouched.
+    fn closed_form_substep(&mut self, start: f64, end: f64) -> bool {
+        let model = &self.data.model;
+        let period = self.data.solver_max_step;
+        M::LINEAR
+            && model.forcing_held(start, end)
+            && clock::same_instant(start + period, end)
+            && self.linear_rk4.step(
+                period,
+                &mut self.data.x[..M::STATES],
+                |x, dx| model.unforced_derivatives(x, dx),
+                |zero, forcing| model.derivatives(clock::just_after(start), zero, forcing),
+            )
     }
 
     /// The first stage of a substep: `dx` if it holds it, else evaluated.
@@ -1162,15 +1181,18 @@ impl<M: Model> Instance<M> {
     /// After a substep from `t` to `t_next`: a non-finite state is an error (the state before the
     /// substep is kept).
     fn check_finite(&mut self, t: f64, t_next: f64) -> Outcome {
-        match self.data.x[..M::STATES].iter().position(|v| !v.is_finite()) {
-            Some(i) => self.state_not_finite(i, t, t_next),
-            None => Ok(()),
+        let carried = self.data.x[..M::STATES].iter().fold(0, |carried, &v| carried | finite_carry(v));
+        if finite_carries(carried) {
+            Ok(())
+        } else {
+            self.state_not_finite(t, t_next)
         }
     }
 
     #[cold]
     #[inline(never)]
-    fn state_not_finite(&mut self, i: usize, t: f64, t_next: f64) -> Outcome {
+    fn state_not_finite(&mut self, t: f64, t_next: f64) -> Outcome {
+        let i = self.data.x.iter().position(|v| !v.is_finite()).unwrap_or_default();
         self.data.x.copy_from_slice(&self.x_before_substep);
         self.fail_at(t, format!("state {i} became non-finite before t = {t_next} s"))
     }
