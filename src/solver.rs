@@ -106,10 +106,9 @@ pub struct LinearRk4 {
     dt: f64,
     /// A, row-major.
     rates: Vec<f64>,
-    /// Φ, row-major.
+    /// Φ, column-major (see `add_product`).
     transition: Vec<f64>,
-    /// Γ, column-major: g has zeros wherever a state's rate is another state (q' = v), and the
-    /// columns of those entries are skipped.
+    /// Γ, column-major.
     forcing_gain: Vec<f64>,
     /// Γ g for the forcing last evaluated, valid while `offset_known`.
     offset: Vec<f64>,
@@ -170,17 +169,12 @@ impl LinearRk4 {
             forcing(previous, &mut self.forcing[..n]);
             let offset = &mut self.offset[..n];
             offset.fill(0.0);
-            let columns = self.forcing_gain[..n * n].chunks_exact(n);
-            for (column, &g) in columns.zip(&self.forcing[..n]).filter(|(_, &g)| g != 0.0) {
-                offset.iter_mut().zip(column).for_each(|(o, gain)| *o += gain * g);
-            }
+            add_product(offset, &self.forcing_gain[..n * n], &self.forcing[..n]);
             self.offset_known = true;
         }
         previous.copy_from_slice(x);
-        product(&self.transition[..n * n], previous, x);
-        for (xi, offset) in x.iter_mut().zip(&self.offset[..n]) {
-            *xi += offset;
-        }
+        x.copy_from_slice(&self.offset[..n]);
+        add_product(x, &self.transition[..n * n], previous);
         true
     }
 
@@ -206,11 +200,17 @@ impl LinearRk4 {
             self.series.iter_mut().for_each(|s| *s /= divisor);
             add_identity(&mut self.series, n);
         }
-        // Φ = I + a S, Γ = h S (transposed: column-major).
+        // Φ = I + a S, Γ = h S, both column-major.
         matrix_product(a, &self.series, &mut self.transition, n);
         add_identity(&mut self.transition, n);
         for i in 0..n {
-            (0..n).for_each(|j| self.forcing_gain[j * n + i] = dt * self.series[i * n + j]);
+            for j in 0..n {
+                self.forcing_gain[j * n + i] = dt * self.series[i * n + j];
+            }
+        }
+        self.series.copy_from_slice(&self.transition);
+        for i in 0..n {
+            (0..n).for_each(|j| self.transition[j * n + i] = self.series[i * n + j]);
         }
         (self.dt, self.offset_known) = (dt, false);
         true
@@ -232,12 +232,15 @@ impl LinearRk4 {
     }
 }
 
-/// out = m v for a row-major square m.
+/// out += m v for a column-major square m: column by column, which vectorizes over the rows.
 #[inline(always)]
-fn product(m: &[f64], v: &[f64], out: &mut [f64]) {
-    let n = v.len();
-    for (i, out) in out.iter_mut().enumerate() {
-        *out = m[i * n..(i + 1) * n].iter().zip(v).map(|(mij, vj)| mij * vj).sum();
+fn add_product(out: &mut [f64], columns: &[f64], v: &[f64]) {
+    let n = out.len();
+    for j in 0..n {
+        let vj = v[j];
+        for i in 0..n {
+            out[i] += columns[j * n + i] * vj;
+        }
     }
 }
 
