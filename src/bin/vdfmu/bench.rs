@@ -313,10 +313,7 @@ pub fn run_bench(args: &[String]) -> Result<(), String> {
     }
     let dist = PathBuf::from(option(args, "--dist").unwrap_or("dist"));
     let count = args.iter().any(|a| a == "--instructions");
-    let timing = |fmu: &Fmu, path: &Path| -> Result<Timing, String> {
-        let instructions = count.then(|| count_instructions(path, max_steps, set_inputs)).transpose()?;
-        Ok(Timing { instructions, ..measure(fmu, max_steps, repeats, set_inputs)? })
-    };
+    let timing = |fmu: &Fmu| measure(fmu, max_steps, repeats, set_inputs);
     let only: Option<Vec<&str>> = option(args, "--only").map(|list| list.split(',').collect());
     let chosen = |entry: &vdfmu::models::Entry, name: &str| {
         name.eq_ignore_ascii_case((entry.build)().0.identifier) || name == entry.crate_name
@@ -362,39 +359,48 @@ pub fn run_bench(args: &[String]) -> Result<(), String> {
         if count { " instructions per step |" } else { "" }
     );
     println!("|---|---|---|---|---|---|---|---|---|---|{}", if count { "---|" } else { "" });
-    let floor_timing = match &floor {
+    // Every FMU is timed first and counted after: a callgrind run just before a timing slows it on
+    // this VM (QuarterCar1Dof read 79 ns instead of 38 right after its own count).
+    let mut floor_row = match &floor {
         Some((fmu, path)) => {
-            let row = Row {
-                name: format!("{} (C no-op floor)", fmu.identifier),
-                states: "0".into(),
-                timing: timing(fmu, path)?,
-                target: None,
-            };
-            print_row(&row, None);
-            Some(row.timing)
+            let name = format!("{} (C no-op floor)", fmu.identifier);
+            Some((Row { name, states: "0".into(), timing: timing(fmu)?, target: None }, path.clone()))
         }
         None => None,
     };
     let mut ours = Vec::new();
     for (identifier, states) in selected {
         let path = dist.join(format!("{identifier}.fmu"));
+        let timing = timing(&Fmu::open(&path)?)?;
         let row = Row {
             name: identifier.to_string(),
             states: states.to_string(),
-            timing: timing(&Fmu::open(&path)?, &path)?,
+            timing,
             target: Some(target(identifier)),
         };
-        print_row(&row, floor_timing.as_ref());
-        ours.push(row);
+        ours.push((row, path));
     }
-    let Some((peer, peer_path)) = peer else { return Ok(()) };
-    let peer_row = Row {
-        name: format!("{} (PythonFMU peer of {PEER_OF})", peer.identifier),
-        states: "4".into(),
-        timing: timing(&peer, &peer_path)?,
-        target: None,
+    let mut peer_row = match &peer {
+        Some((fmu, path)) => {
+            let name = format!("{} (PythonFMU peer of {PEER_OF})", fmu.identifier);
+            Some((Row { name, states: "4".into(), timing: timing(fmu)?, target: None }, path.clone()))
+        }
+        None => None,
     };
-    print_row(&peer_row, floor_timing.as_ref());
+    if count {
+        for (row, path) in floor_row.iter_mut().chain(ours.iter_mut()).chain(peer_row.iter_mut()) {
+            row.timing.instructions = Some(count_instructions(path, max_steps, set_inputs)?);
+        }
+    }
+    let floor_timing = floor_row.as_ref().map(|(row, _)| &row.timing);
+    if let Some((row, _)) = &floor_row {
+        print_row(row, None);
+    }
+    for (row, _) in ours.iter().chain(&peer_row) {
+        print_row(row, floor_timing);
+    }
+    let ours: Vec<Row> = ours.into_iter().map(|(row, _)| row).collect();
+    let Some(((peer_row, _), (peer, _))) = peer_row.zip(peer) else { return Ok(()) };
     let Some(compared) = ours.iter().find(|r| r.name == PEER_OF) else {
         println!("\n{PEER_OF} was not benched (--only), so there is no peer ratio");
         return Ok(());
