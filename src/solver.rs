@@ -94,7 +94,7 @@ impl Rk4 {
 ///
 /// the same polynomial as the four stages (equal up to rounding), as one product with Φ plus the
 /// offset Γ g, which holds while g does. Φ and Γ are for the substep clock's period, and only
-/// substeps from one tick to the next (the same instants, `clock::same_instant`) take them: which
+/// substeps one period long (to the time resolution, `clock::same_instant`) take them: which
 /// substeps do depends on the substep and the model alone, never on what ran before, so a restored
 /// FMU state continues bit for bit.
 #[derive(Debug, Clone, Default)]
@@ -200,18 +200,12 @@ impl LinearRk4 {
             self.series.iter_mut().for_each(|s| *s /= divisor);
             add_identity(&mut self.series, n);
         }
-        // Φ = I + a S, Γ = h S, both column-major.
+        // Φ = I + a S and Γ = h S, both stored column-major.
         matrix_product(a, &self.series, &mut self.transition, n);
         add_identity(&mut self.transition, n);
-        for i in 0..n {
-            for j in 0..n {
-                self.forcing_gain[j * n + i] = dt * self.series[i * n + j];
-            }
-        }
+        transpose(&self.series, dt, &mut self.forcing_gain, n);
         self.series.copy_from_slice(&self.transition);
-        for i in 0..n {
-            (0..n).for_each(|j| self.transition[j * n + i] = self.series[i * n + j]);
-        }
+        transpose(&self.series, 1.0, &mut self.transition, n);
         (self.dt, self.offset_known) = (dt, false);
         true
     }
@@ -250,6 +244,13 @@ fn matrix_product(a: &[f64], b: &[f64], out: &mut [f64], n: usize) {
         for j in 0..n {
             out[i * n + j] = (0..n).map(|k| a[i * n + k] * b[k * n + j]).sum();
         }
+    }
+}
+
+/// out = scale mᵀ for n × n matrices: a row-major m stored column-major.
+fn transpose(m: &[f64], scale: f64, out: &mut [f64], n: usize) {
+    for i in 0..n {
+        (0..n).for_each(|j| out[j * n + i] = scale * m[i * n + j]);
     }
 }
 
