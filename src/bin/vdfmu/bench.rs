@@ -361,13 +361,13 @@ pub fn run_bench(args: &[String]) -> Result<(), String> {
     println!("|---|---|---|---|---|---|---|---|---|---|{}", if count { "---|" } else { "" });
     // Every FMU is timed first and counted after: a callgrind run just before a timing slows it on
     // this VM (QuarterCar1Dof read 79 ns instead of 38 right after its own count).
-    let mut floor_row = match &floor {
-        Some((fmu, path)) => {
-            let name = format!("{} (C no-op floor)", fmu.identifier);
-            Some((Row { name, states: "0".into(), timing: timing(fmu)?, target: None }, path.clone()))
-        }
-        None => None,
-    };
+    // The floor and the peer: rows without a target, named after their identifier.
+    let untargeted =
+        |(fmu, path): &(Fmu, PathBuf), role: &str, states: &str| -> Result<(Row, PathBuf), String> {
+            let name = format!("{} ({role})", fmu.identifier);
+            Ok((Row { name, states: states.into(), timing: timing(fmu)?, target: None }, path.clone()))
+        };
+    let mut floor_row = floor.as_ref().map(|f| untargeted(f, "C no-op floor", "0")).transpose()?;
     let mut ours = Vec::new();
     for (identifier, states) in selected {
         let path = dist.join(format!("{identifier}.fmu"));
@@ -380,13 +380,8 @@ pub fn run_bench(args: &[String]) -> Result<(), String> {
         };
         ours.push((row, path));
     }
-    let mut peer_row = match &peer {
-        Some((fmu, path)) => {
-            let name = format!("{} (PythonFMU peer of {PEER_OF})", fmu.identifier);
-            Some((Row { name, states: "4".into(), timing: timing(fmu)?, target: None }, path.clone()))
-        }
-        None => None,
-    };
+    let peer_role = format!("PythonFMU peer of {PEER_OF}");
+    let mut peer_row = peer.as_ref().map(|p| untargeted(p, &peer_role, "4")).transpose()?;
     if count {
         for (row, path) in floor_row.iter_mut().chain(ours.iter_mut()).chain(peer_row.iter_mut()) {
             row.timing.instructions = Some(count_instructions(path, max_steps, set_inputs)?);
