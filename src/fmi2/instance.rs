@@ -7,6 +7,7 @@
 
 use super::info::{RealSlot, NOT_INLINE};
 use super::logger::{Category, Logger};
+use super::read_plan::ReadPlan;
 use super::steady::TickRun;
 use super::ModelInfo;
 use crate::clock::{self, Clock};
@@ -296,6 +297,8 @@ pub struct Instance<M: Model> {
     pub(super) indicators_after: Vec<f64>,
     /// Keeps the strings returned by fmi2GetString alive until the next call.
     returned_strings: Vec<CString>,
+    /// The list fmi2GetReal read last, as offsets (room for as many references as variables).
+    read_plan: ReadPlan,
 }
 
 /// The most substeps (ticks of solver_max_step plus model breakpoints) one fmi2DoStep may take: a
@@ -325,7 +328,6 @@ impl<M: Model> Instance<M> {
     pub fn new(info: Arc<ModelInfo<M>>, kind: Kind, logger: Logger, resources: Option<PathBuf>) -> Self {
         let data = Snapshot::at_start(&info);
         Instance {
-            info,
             kind,
             logger,
             resources,
@@ -350,6 +352,8 @@ impl<M: Model> Instance<M> {
             indicators_before: vec![0.0; M::EVENT_INDICATORS],
             indicators_after: vec![0.0; M::EVENT_INDICATORS],
             returned_strings: Vec::new(),
+            read_plan: ReadPlan::with_capacity(info.interface.variables.len()),
+            info,
         }
     }
 
@@ -590,20 +594,48 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Fast path of fmi2GetReal: no Value boxing, inline fields read at their offset. The
-    /// derivatives are computed only if one is asked for: the first pass stops at the first `der(x)`
-    /// while they are stale, and after computing them a second pass reads everything.
+    /// Fast path of fmi2GetReal: no Value boxing, inline fields read at their offset, and a list
+    /// read before (the read plan) without looking its references up again. The derivatives are
+    /// computed only if one is asked for: the first pass stops at the first `der(x)` while they are
+    /// stale, and after computing them a second pass reads everything.
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Outcome {
         self.require(READABLE)?;
         self.refresh()?;
-        if let Some(outcome) =
-            Self::read_reals(&self.info, &mut self.data, self.derivatives_valid, vrs, values)
-        {
-            return outcome;
+        if let Some(offsets) = self.read_plan.offsets_of(vrs) {
+            return Self::read_planned(&self.info, &self.data, offsets, vrs, values);
         }
-        self.refresh_derivatives()?;
-        // With the derivatives fresh, the pass runs to its end.
-        Self::read_reals(&self.info, &mut self.data, true, vrs, values).unwrap_or(Ok(()))
+        let outcome = match Self::read_reals(&self.info, &mut self.data, self.derivatives_valid, vrs, values)
+        {
+            Some(outcome) => outcome,
+            None => {
+                self.refresh_derivatives()?;
+                // With the derivatives fresh, the pass runs to its end.
+                Self::read_reals(&self.info, &mut self.data, true, vrs, values).unwrap_or(Ok(()))
+            }
+        };
+        if outcome.is_ok() {
+            self.read_plan.learn(vrs, &self.info.inline_offsets);
+        }
+        outcome
+    }
+
+    /// fmi2GetReal of a list the read plan has `offsets` for: every value inline.
+    fn read_planned(
+        info: &ModelInfo<M>,
+        data: &Snapshot<M>,
+        offsets: &[u32],
+        vrs: &[u32],
+        values: &mut [f64],
+    ) -> Outcome {
+        for (&offset, value) in offsets.iter().zip(values.iter_mut()) {
+            *value = inline_real(data, offset as usize);
+        }
+        // Checked after, over contiguous values: a loop the compiler vectorizes.
+        let carried = values.iter().fold(0, |carried, &value| carried | finite_carry(value));
+        if finite_carries(carried) {
+            return Ok(());
+        }
+        Self::first_not_finite(info, vrs, values, data.time).unwrap_or(Ok(()))
     }
 
     /// One pass of fmi2GetReal over `vrs`; None if it met a derivative while they are stale.
@@ -632,9 +664,15 @@ impl<M: Model> Instance<M> {
         if finite_carries(carried) {
             return Some(Ok(()));
         }
+        Self::first_not_finite(info, vrs, values, data.time)
+    }
+
+    /// The refusal of the first of `vrs` whose value read is not finite.
+    #[cold]
+    fn first_not_finite(info: &ModelInfo<M>, vrs: &[u32], values: &[f64], t: f64) -> Option<Outcome> {
         let read = &values[..vrs.len().min(values.len())];
         let first_not_finite = vrs.iter().zip(read).find(|(_, value)| !value.is_finite());
-        first_not_finite.map(|(&vr, &value)| Self::real_refusal(info, vr, Some(value), data.time))
+        first_not_finite.map(|(&vr, &value)| Self::real_refusal(info, vr, Some(value), t))
     }
 
     /// A Real that [`ModelInfo::inline_offsets`] does not place: a state, a derivative or a computed
@@ -1492,6 +1530,21 @@ mod tests {
         let solver = vr("solver");
         let error = instance.get_real(&[solver], &mut values[..1]).unwrap_err();
         assert!(error.contains("not a Real"), "{error}");
+    }
+
+    /// A list read again (through the read plan) gives the values of now, and refuses a non-finite
+    /// one by name: scaled = f64::MAX times x, x(0) = 1 and x(0.1) = e^0.1 > 1.
+    #[test]
+    fn get_real_reads_a_list_again_at_its_offsets() {
+        let (mut instance, vr) = initialized(f64::MAX);
+        let mut value = [0.0];
+        for _ in 0..2 {
+            instance.get_real(&[vr("scaled")], &mut value).unwrap();
+            assert_eq!(value, [f64::MAX]);
+        }
+        instance.do_step(0.0, 0.1).unwrap();
+        let error = instance.get_real(&[vr("scaled")], &mut value).unwrap_err();
+        assert!(error.starts_with("scaled is inf at t = 0.1 s"), "{error}");
     }
 
     /// A model without states whose discrete logic runs at `breakpoint` (if positive); its output

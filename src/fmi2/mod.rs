@@ -6,6 +6,7 @@ pub mod info;
 pub mod instance;
 pub mod logger;
 pub mod model_exchange;
+mod read_plan;
 pub mod serial;
 mod steady;
 mod structure;
