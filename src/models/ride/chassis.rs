@@ -161,9 +161,55 @@ struct Deflection<const N: usize, const W: usize> {
     b: SVector<f64, W>,
 }
 
-impl<const N: usize, const W: usize> Deflection<N, W> {
-    fn of(&self, q: &SVector<f64, N>, road: &SVector<f64, W>) -> f64 {
-        self.a.dot(q) - self.b.dot(road)
+/// The most nonzero coefficients of a station's rows: bounce, pitch, roll and its wheel.
+const STATION_TERMS: usize = 4;
+
+/// The nonzero coefficients of a row of q, in index order, for the outputs: a station's rows have
+/// at most four of a full car's seven, so the dot product skips the zero products. Unused terms are
+/// (0, 0.0).
+#[derive(Debug, Clone, Copy, Default)]
+struct Terms {
+    terms: [(usize, f64); STATION_TERMS],
+}
+
+impl Terms {
+    /// The nonzero entries of `row`; a station's rows have at most [`STATION_TERMS`].
+    fn of_row<const N: usize>(row: &SVector<f64, N>) -> Self {
+        let mut terms = Terms::default();
+        let nonzero = row.iter().enumerate().filter(|(_, c)| **c != 0.0);
+        for (slot, (i, &c)) in terms.terms.iter_mut().zip(nonzero) {
+            *slot = (i, c);
+        }
+        assert!(
+            row.iter().filter(|c| **c != 0.0).count() <= STATION_TERMS,
+            "a station row has at most {STATION_TERMS} terms"
+        );
+        terms
+    }
+
+    fn dot<const N: usize>(&self, q: &SVector<f64, N>) -> f64 {
+        self.terms.iter().fold(0.0, |sum, &(i, c)| sum + c * q[i])
+    }
+}
+
+/// A deflection of one station, a·q − b z_r with b a multiple of the station's own road (as
+/// [`Deflection`], which its rows come from), for the outputs.
+#[derive(Debug, Clone, Copy, Default)]
+struct StationDeflection {
+    a: Terms,
+    road: f64,
+}
+
+impl StationDeflection {
+    /// `d` of station `i`.
+    fn of_station<const N: usize, const W: usize>(d: &Deflection<N, W>, i: usize) -> Self {
+        assert!((0..W).all(|j| j == i || d.b[j] == 0.0), "a station's deflection sees its own road only");
+        StationDeflection { a: Terms::of_row(&d.a), road: d.b[i] }
+    }
+
+    /// The deflection at coordinates `q` on the station's road `road`.
+    fn of<const N: usize>(&self, q: &SVector<f64, N>, road: f64) -> f64 {
+        self.a.dot(q) - self.road * road
     }
 }
 
@@ -190,12 +236,12 @@ pub struct Chassis<const N: usize, const W: usize> {
     road_stiffness: SMatrix<f64, N, W>,
     road_damping: SMatrix<f64, N, W>,
     /// Coefficients of the body point above each station.
-    body_point: [SVector<f64, N>; W],
+    body_point: [Terms; W],
     /// The suspension deflection at each station.
-    suspension: [Deflection<N, W>; W],
+    suspension: [StationDeflection; W],
     /// What carries each wheel's load to the road (the tire, or the suspension without wheel mass),
     /// for one wheel, and its deflection.
-    contact: [(Suspension, Deflection<N, W>); W],
+    contact: [(Suspension, StationDeflection); W],
     wheel: [Option<usize>; W],
     /// Static load of one wheel [N].
     static_load: [f64; W],
@@ -211,7 +257,6 @@ pub struct Chassis<const N: usize, const W: usize> {
 
 impl<const N: usize, const W: usize> Default for Chassis<N, W> {
     fn default() -> Self {
-        let zero = Deflection { a: SVector::zeros(), b: SVector::zeros() };
         Chassis {
             test_road: TestRoad::default(),
             tracks: TestRoadTracks::default(),
@@ -229,9 +274,9 @@ impl<const N: usize, const W: usize> Default for Chassis<N, W> {
             stiffness: SMatrix::zeros(),
             road_stiffness: SMatrix::zeros(),
             road_damping: SMatrix::zeros(),
-            body_point: [SVector::zeros(); W],
-            suspension: [zero; W],
-            contact: std::array::from_fn(|_| (Suspension::default(), zero)),
+            body_point: [Terms::default(); W],
+            suspension: [StationDeflection::default(); W],
+            contact: std::array::from_fn(|_| (Suspension::default(), StationDeflection::default())),
             wheel: [None; W],
             static_load: [0.0; W],
             test_road_gain: [0.0; W],
@@ -314,6 +359,7 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
             m.mass[(roll, roll)] = body.roll_inertia;
         }
         let front = stations.iter().map(|s| s.x).fold(f64::NEG_INFINITY, f64::max);
+        let mut suspension = [Deflection { a: SVector::zeros(), b: SVector::zeros() }; W];
         for (i, s) in stations.iter().enumerate() {
             // The body point above the station: z − x θ + y φ.
             let mut point = unit::<N>(0);
@@ -326,29 +372,28 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
             let road = Deflection { a: SVector::zeros(), b: unit::<W>(i) };
             let wheel = layout.wheel(i).zip(s.wheel.clone());
             self.wheel[i] = wheel.as_ref().map(|(w, _)| *w);
-            self.suspension[i] = match wheel {
+            let contact;
+            suspension[i] = match wheel {
                 // Suspension: body point minus wheel; tire: wheel minus road.
                 Some((w, (mass, tire))) => {
                     m.mass[(w, w)] = s.wheels * mass;
                     gravity[w] = -s.wheels * mass * STANDARD_GRAVITY;
                     let tire_deflection = Deflection { a: unit::<N>(w), ..road };
                     m.element(&tire_deflection, s.wheels * tire.stiffness, s.wheels * tire.damping);
-                    self.contact[i] = (tire, tire_deflection);
+                    contact = (tire, tire_deflection);
                     Deflection { a: point - unit::<N>(w), b: SVector::zeros() }
                 }
                 // Suspension: body point minus road.
                 None => {
                     let deflection = Deflection { a: point, ..road };
-                    self.contact[i] = (s.suspension.clone(), deflection);
+                    contact = (s.suspension.clone(), deflection);
                     deflection
                 }
             };
-            m.element(
-                &self.suspension[i],
-                s.wheels * s.suspension.stiffness,
-                s.wheels * s.suspension.damping,
-            );
-            self.body_point[i] = point;
+            m.element(&suspension[i], s.wheels * s.suspension.stiffness, s.wheels * s.suspension.damping);
+            self.suspension[i] = StationDeflection::of_station(&suspension[i], i);
+            self.contact[i] = (contact.0, StationDeflection::of_station(&contact.1, i));
+            self.body_point[i] = Terms::of_row(&point);
             self.test_road_gain[i] = self.tracks.gain(s.y);
             self.passages[i] = self.test_road.passage(front - s.x);
         }
@@ -356,7 +401,7 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
         self.test_road_held = std::array::from_fn(|_| Held::default());
         for bar in bars {
             // Roll angle of the axle's suspension: (d_left − d_right) / track.
-            let (left, right) = (&self.suspension[bar.left], &self.suspension[bar.right]);
+            let (left, right) = (&suspension[bar.left], &suspension[bar.right]);
             let track = stations[bar.left].y - stations[bar.right].y;
             let twist = Deflection { a: (left.a - right.a) / track, b: (left.b - right.b) / track };
             m.element(&twist, bar.stiffness, 0.0);
@@ -367,12 +412,12 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
             None => self.modes = [Mode::default(); N],
         }
         // Static equilibrium under gravity, K q_s = G, gives the static wheel loads.
-        let static_q = dynamic(&m.stiffness)
+        let static_q: SVector<f64, N> = dynamic(&m.stiffness)
             .lu()
             .solve(&dynamic(&gravity))
             .map_or(SVector::repeat(f64::NAN), |q| SVector::from_column_slice(q.as_slice()));
         for (load, (contact, d)) in self.static_load.iter_mut().zip(&self.contact) {
-            *load = -contact.stiffness * d.of(&static_q, &SVector::zeros());
+            *load = -contact.stiffness * d.of(&static_q, 0.0);
         }
         self.mass_inverse = m.mass.diagonal().map(f64::recip);
         (self.damping, self.stiffness) = (m.damping, m.stiffness);
@@ -478,9 +523,9 @@ impl<const N: usize, const W: usize> Chassis<N, W> {
         for i in 0..W {
             let (contact, d) = &self.contact[i];
             let wheel = self.wheel[i].map_or(Motion::default(), motion);
-            let dynamic_load = contact.force(d.of(&q, height), d.of(&v, rate));
+            let dynamic_load = contact.force(d.of(&q, height[i]), d.of(&v, rate[i]));
             self.corners[i] = CornerOutputs {
-                suspension_travel: self.suspension[i].of(&q, height),
+                suspension_travel: self.suspension[i].of(&q, height[i]),
                 tire_deflection: wheel.displacement - height[i],
                 dynamic_tire_load: dynamic_load,
                 tire_load: self.static_load[i] + dynamic_load,
