@@ -1,6 +1,8 @@
 //! The breakpoint axes of look-up tables (tire tables, engine map, torque converter): which interval
 //! between nodes holds a value. One place for it, because it is the inner loop of every table model.
 
+use std::cell::Cell;
+
 /// Axes up to this many nodes are counted without branches; longer ones are searched.
 const COUNTED_NODES: usize = 64;
 
@@ -19,6 +21,20 @@ pub fn at_or_below(nodes: &[f64], v: f64) -> usize {
 /// clamped to the first and last interval (`nodes` strictly increasing, two or more).
 pub fn interval(nodes: &[f64], v: f64) -> usize {
     at_or_below(nodes, v).saturating_sub(1).min(nodes.len() - 2)
+}
+
+/// [`interval`], tried first at `hint`, the interval found last (which it then holds): a value that
+/// moved little since, as a state between RK4 stages, is placed by two comparisons. The interval is
+/// [`interval`]'s for any hint.
+pub fn interval_near(nodes: &[f64], v: f64, hint: &Cell<usize>) -> usize {
+    let (i, last) = (hint.get(), nodes.len() - 2);
+    let holds = i <= last && (i == 0 || nodes[i] <= v) && (i == last || v < nodes[i + 1]);
+    if holds {
+        return i;
+    }
+    let found = interval(nodes, v);
+    hint.set(found);
+    found
 }
 
 /// The spacing of `nodes` (two or more) if they are equally spaced to 1e-9 of it, as measured tables
@@ -63,6 +79,27 @@ mod tests {
                     nodes.partition_point(|&node| node <= v),
                     "{len} nodes, {v:e}"
                 );
+            }
+        }
+    }
+
+    /// From any hint, `interval_near` finds `interval`'s interval (and holds it as the next hint):
+    /// at every node, one ulp either side, between nodes, beyond both ends and for NaN.
+    #[test]
+    fn a_hint_never_changes_the_interval() {
+        for len in [2, 3, 11, 21] {
+            let nodes: Vec<f64> = (0..len).map(|k| -1.0 + 0.03 * k as f64 + 1e-3 * (k * k) as f64).collect();
+            let mut probes: Vec<f64> = nodes.iter().flat_map(|&s| [s.next_down(), s, s.next_up()]).collect();
+            probes.extend((0..60).map(|k| -2.0 + 0.1 * k as f64 + 3.7e-4));
+            probes.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
+            for v in probes {
+                for start in 0..len + 2 {
+                    let hint = Cell::new(start);
+                    let found = interval_near(&nodes, v, &hint);
+                    assert_eq!(found, interval(&nodes, v), "{len} nodes, {v:e}, hint {start}");
+                    assert_eq!(interval_near(&nodes, v, &hint), found);
+                    assert_eq!(hint.get(), found);
+                }
             }
         }
     }

@@ -3,6 +3,7 @@
 
 use super::tables::{column, read_columns, read_map, Location, Table1d, Table2d};
 use crate::clock;
+use std::cell::Cell;
 use std::path::Path;
 
 /// Number of forward gears.
@@ -116,9 +117,10 @@ impl Tables {
     }
 
     /// Impeller and turbine torque at `engine_speed` [rad/s] and `speed_ratio` = turbine/engine speed:
-    /// T_impeller = (ω_engine / K(SR))², T_turbine = TR(SR) T_impeller.
-    pub fn converter(&self, engine_speed: f64, speed_ratio: f64) -> ConverterTorques {
-        let at = Location::on(&self.speed_ratio, speed_ratio);
+    /// T_impeller = (ω_engine / K(SR))², T_turbine = TR(SR) T_impeller. The speed ratio is looked for
+    /// first in the interval `hint` holds ([`Location::near`]).
+    pub fn converter(&self, engine_speed: f64, speed_ratio: f64, hint: &Cell<usize>) -> ConverterTorques {
+        let at = Location::near(&self.speed_ratio, speed_ratio, hint);
         let k = at.of(&self.capacity_factor).max(self.capacity_floor);
         let impeller = (engine_speed / k).powi(2);
         ConverterTorques { impeller, turbine: at.of(&self.torque_ratio) * impeller }
@@ -235,7 +237,7 @@ mod tests {
     fn shipped_tables_hold_the_benchmark_data() {
         let t = shipped();
         assert!((t.engine_torque.eval(0.6, 2000.0 * RPM) - 297.0 * POUND_FORCE_FOOT).abs() < 1e-9);
-        let stall = t.converter(1000.0 * RPM, 0.0);
+        let stall = t.converter(1000.0 * RPM, 0.0, &Cell::default());
         assert!((stall.impeller - (1000.0f64 / 137.465).powi(2) * POUND_FORCE_FOOT).abs() < 1e-9);
         assert!((stall.turbine / stall.impeller - 2.232).abs() < 1e-12);
         assert!((t.upshift_speed(1, 0.5) - 23.0 * MILE_PER_HOUR).abs() < 1e-12);

@@ -17,6 +17,7 @@
 
 use crate::nodes;
 use crate::units::{MILE_PER_HOUR, POUND_FORCE_FOOT, RPM};
+use std::cell::Cell;
 
 /// The factor that converts a value in `unit` to SI, if the unit is known.
 pub fn to_si(unit: &str) -> Option<f64> {
@@ -61,7 +62,15 @@ pub struct Location {
 
 impl Location {
     pub fn on(axis: &[f64], v: f64) -> Self {
-        let i = nodes::interval(axis, v);
+        Self::in_interval(axis, v, nodes::interval(axis, v))
+    }
+
+    /// [`Self::on`], looked for first in the interval `hint` holds ([`nodes::interval_near`]).
+    pub fn near(axis: &[f64], v: f64, hint: &Cell<usize>) -> Self {
+        Self::in_interval(axis, v, nodes::interval_near(axis, v, hint))
+    }
+
+    fn in_interval(axis: &[f64], v: f64, i: usize) -> Self {
         Location { interval: i, weight: (v - axis[i]) / (axis[i + 1] - axis[i]) }
     }
 
@@ -80,7 +89,7 @@ impl Table1d {
 
 impl Table2d {
     pub fn eval(&self, x: f64, y: f64) -> f64 {
-        self.eval_in_row(self.row(x), y)
+        self.eval_at(self.row(x), Location::on(&self.y, y))
     }
 
     /// Where `x` lies on the row axis: located once for many [`Self::eval_in_row`] while x is held.
@@ -88,9 +97,14 @@ impl Table2d {
         Location::on(&self.x, x)
     }
 
-    /// The value at the row location `row` (of this table's row axis) and column value `y`.
-    pub fn eval_in_row(&self, row: Location, y: f64) -> f64 {
-        let column = Location::on(&self.y, y);
+    /// The value at the row location `row` and column value `y`, with the column looked for first
+    /// in the interval `column_hint` holds ([`Location::near`]).
+    pub fn eval_in_row(&self, row: Location, y: f64, column_hint: &Cell<usize>) -> f64 {
+        self.eval_at(row, Location::near(&self.y, y, column_hint))
+    }
+
+    /// The value at the row and column locations `row` and `column` (of this table's axes).
+    fn eval_at(&self, row: Location, column: Location) -> f64 {
         let (low, high) = (column.of(&self.z[row.interval]), column.of(&self.z[row.interval + 1]));
         low + row.weight * (high - low)
     }

@@ -19,6 +19,7 @@ use crate::models::ranges::{Limits, Within, INERTIA, LENGTH, MASS, MAX_SPEED};
 use crate::tire::smooth_sign;
 use crate::units::STANDARD_GRAVITY;
 use crate::units::{FOOT, MILE_PER_HOUR, POUND_FORCE, POUND_FORCE_FOOT, RPM};
+use std::cell::Cell;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -117,6 +118,10 @@ pub struct Powertrain {
     /// gear): the end state of a step is evaluated by the discrete update, the outputs and the next
     /// step's first RK4 stage, once for all three.
     operating_point: Held<6, Outputs>,
+    /// The intervals the last look-ups found on the converter's speed-ratio axis and the engine map's
+    /// speed axis, where the next ones look first: the speeds move little between RK4 stages.
+    speed_ratio_interval: Cell<usize>,
+    engine_speed_interval: Cell<usize>,
     /// Built-in throttle step added to the throttle input from test_throttle_start on.
     test_throttle: f64,
     test_throttle_start: f64,
@@ -202,7 +207,7 @@ impl Powertrain {
         let gear = self.shift.gear();
         let throttle = pedals.throttle;
         let speed_ratio = self.turbine_speed(gear, speed) / engine_speed;
-        let converter = self.tables.converter(engine_speed, speed_ratio);
+        let converter = self.tables.converter(engine_speed, speed_ratio, &self.speed_ratio_interval);
         let output_shaft_torque = self.gear_ratios[gear - 1] * converter.turbine;
         let drive_torque = self.final_drive_ratio * output_shaft_torque;
         // The smooth sign of the speed, shared by the brake and the rolling resistance.
@@ -215,7 +220,7 @@ impl Powertrain {
         Outputs {
             throttle,
             engine_speed,
-            engine_torque: engine_map.eval_in_row(throttle_row, engine_speed),
+            engine_torque: engine_map.eval_in_row(throttle_row, engine_speed, &self.engine_speed_interval),
             impeller_torque: converter.impeller,
             turbine_torque: converter.turbine,
             output_shaft_torque,
