@@ -627,11 +627,13 @@ impl<M: Model> Instance<M> {
         vrs: &[u32],
         values: &mut [f64],
     ) -> Outcome {
-        for (&offset, value) in offsets.iter().zip(values.iter_mut()) {
+        let count = offsets.len().min(values.len());
+        let read = &mut values[..count];
+        for (&offset, value) in offsets.iter().zip(read.iter_mut()) {
             *value = inline_real(data, offset as usize);
         }
         // Checked after, over contiguous values: a loop the compiler vectorizes.
-        let carried = values.iter().fold(0, |carried, &value| carried | finite_carry(value));
+        let carried = read.iter().fold(0, |carried, &value| carried | finite_carry(value));
         if finite_carries(carried) {
             return Ok(());
         }
