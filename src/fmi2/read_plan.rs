@@ -29,21 +29,10 @@ impl ReadPlan {
     pub fn learn(&mut self, vrs: &[u32], inline_offsets: &[u32]) {
         self.references.clear();
         self.offsets.clear();
-        if vrs.len() > self.references.capacity() {
-            return;
-        }
-        for &vr in vrs {
-            match inline_offsets.get(vr as usize) {
-                Some(&offset) if offset != NOT_INLINE => {
-                    self.references.push(vr);
-                    self.offsets.push(offset);
-                }
-                _ => {
-                    self.references.clear();
-                    self.offsets.clear();
-                    return;
-                }
-            }
+        let offset = |&vr: &u32| inline_offsets.get(vr as usize).copied().filter(|&o| o != NOT_INLINE);
+        if vrs.len() <= self.references.capacity() && vrs.iter().all(|vr| offset(vr).is_some()) {
+            self.references.extend_from_slice(vrs);
+            self.offsets.extend(vrs.iter().filter_map(offset));
         }
     }
 }
