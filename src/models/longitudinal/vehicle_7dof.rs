@@ -24,7 +24,7 @@ use crate::model::{Experiment, Lens, Model, Reads, StateVariable, Variable};
 use crate::models::handling::{Path, Steering, LATERAL_MOTION_STATES};
 use crate::models::join_states;
 use crate::solver::Method;
-use crate::tire::{LoadedForces, PreparedSlip, TireForces, TireInput};
+use crate::tire::{ContactForces, LoadedForces, PreparedSlip, TireForces, TireInput};
 use crate::units::STANDARD_GRAVITY;
 
 const VX: usize = 0;
@@ -386,22 +386,27 @@ impl Vehicle7Dof {
     /// accelerations (a_x, a_y) [m/s²] they produce.
     fn planar_forces(&self, wheels: &[WheelKinematics; 4], drag: f64, assumed: [f64; 2]) -> PlanarForces {
         let model = &self.tire.tire.model;
-        let loads = self.loads(assumed);
+        let mut forces = PlanarForces {
+            loads: self.loads(assumed),
+            assumed,
+            tires: [LoadedForces::Contact(ContactForces::default()); 4],
+            load_slopes: [[0.0; 2]; 4],
+            acceleration: [0.0; 2],
+        };
         let (mut force_x, mut force_y) = (-drag, 0.0);
-        let mut load_slopes = [[0.0; 2]; 4];
-        let tires = std::array::from_fn(|i| {
-            let w = &wheels[i];
+        // Filled in place: the Magic Formula's evaluations are large enough that moving them costs.
+        for (i, w) in wheels.iter().enumerate() {
             let to_body = |(fx, fy): (f64, f64)| [fx * w.cos - fy * w.sin, fx * w.sin + fy * w.cos];
-            let input = TireInput { vertical_load: loads[i], ..w.input };
-            let loaded = model.at_load(&w.prepared, &input);
+            let input = TireInput { vertical_load: forces.loads[i], ..w.input };
+            forces.tires[i] = model.at_load(&w.prepared, &input);
+            let loaded = &forces.tires[i];
             let [fx, fy] = to_body(loaded.planar());
-            load_slopes[i] = to_body(model.load_slopes(&w.prepared, &input, &loaded));
+            forces.load_slopes[i] = to_body(model.load_slopes(&w.prepared, &input, loaded));
             force_x += fx;
             force_y += fy;
-            loaded
-        });
-        let acceleration = [force_x / self.mass, force_y / self.mass];
-        PlanarForces { loads, assumed, tires, load_slopes, acceleration }
+        }
+        forces.acceleration = [force_x / self.mass, force_y / self.mass];
+        forces
     }
 
     /// Everything the motion at time `t` and state `x` depends on besides the parameters, with the
