@@ -255,7 +255,7 @@ pub struct MagicFormulaLoaded {
     friction_scale: f64,
     longitudinal_stiffness: f64,
     lateral_weight: f64,
-    pure: PureLateral,
+    pure: PureLateralForMoment,
     /// Combined-slip Fx, Fy [N].
     pub longitudinal: f64,
     pub lateral: f64,
@@ -281,14 +281,22 @@ impl std::ops::Add for Sloped {
     }
 }
 
-/// The pure-slip lateral force and the quantities Fy, Mz need from it.
+/// The pure-slip lateral force with its load slope, and what Fy and Mz need besides.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct PureLateral {
-    force: Sloped,
+    force_slope: f64,
     /// μy [1] and its load slope [1/N].
     friction: Sloped,
+    for_moment: PureLateralForMoment,
+}
+
+/// The part of [`PureLateral`] that Mz needs, kept in [`MagicFormulaLoaded`] (small enough to be moved
+/// without a memcpy call: a vehicle model moves four per load-transfer step).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct PureLateralForMoment {
+    /// Fy0 [N].
+    force: f64,
     stiffness_factor: f64,
-    shape_factor: f64,
     cornering_stiffness: f64,
     horizontal_shift: f64,
     vertical_shift: f64,
@@ -504,14 +512,17 @@ impl MagicFormula {
         let curvature =
             Sloped { value: (c.p_ey1 + c.p_ey2 * dfz) * asymmetry, slope: c.p_ey2 * per_load * asymmetry };
         let b = stiffness_factor(stiffness, c.p_cy1, peak);
+        let force = magic(b, c.p_cy1, peak, curvature, shifted) + vertical_shift;
         PureLateral {
-            force: magic(b, c.p_cy1, peak, curvature, shifted) + vertical_shift,
+            force_slope: force.slope,
             friction,
-            stiffness_factor: b.value,
-            shape_factor: c.p_cy1,
-            cornering_stiffness: stiffness.value,
-            horizontal_shift: horizontal_shift.value,
-            vertical_shift: vertical_shift.value,
+            for_moment: PureLateralForMoment {
+                force: force.value,
+                stiffness_factor: b.value,
+                cornering_stiffness: stiffness.value,
+                horizontal_shift: horizontal_shift.value,
+                vertical_shift: vertical_shift.value,
+            },
         }
     }
 
@@ -545,11 +556,11 @@ impl MagicFormula {
             friction_scale,
             longitudinal_stiffness: longitudinal_stiffness.value,
             lateral_weight,
-            pure,
+            pure: pure.for_moment,
             longitudinal: longitudinal_weight * longitudinal_pure.value,
-            lateral: lateral_weight * pure.force.value + slip_induced.value,
+            lateral: lateral_weight * pure.for_moment.force + slip_induced.value,
             longitudinal_load_slope: longitudinal_weight * longitudinal_pure.slope,
-            lateral_load_slope: lateral_weight * pure.force.slope + slip_induced.slope,
+            lateral_load_slope: lateral_weight * pure.force_slope + slip_induced.slope,
         }
     }
 
@@ -566,7 +577,7 @@ impl MagicFormula {
         let et = (c.q_ez1 + c.q_ez2 * dfz + c.q_ez3 * dfz * dfz)
             * (1.0 + (c.q_ez4 + c.q_ez5 * g) * (2.0 / PI) * atan(bt * c.q_cz1 * trail_slip));
         let pure = &l.pure;
-        let br = c.q_bz9 / friction_scale + c.q_bz10 * pure.stiffness_factor * pure.shape_factor;
+        let br = c.q_bz9 / friction_scale + c.q_bz10 * pure.stiffness_factor * c.p_cy1;
         let camber_residual = (c.q_dz8 + c.q_dz9 * dfz + (c.q_dz10 + c.q_dz11 * dfz) * g.abs()) * g;
         let dr = fz * r0 * (c.q_dz6 + c.q_dz7 * dfz + camber_residual) * friction_scale * s.cos_alpha;
         let stiffness = pure.cornering_stiffness;
@@ -578,9 +589,11 @@ impl MagicFormula {
         let trail = weight(bt, c.q_cz1, et, equivalent(trail_slip)) * dt * s.cos_alpha;
         let residual = dr * cos_atan(br * equivalent(residual_slip));
         // The side force without camber: the pure one itself at zero camber.
-        let uncambered =
-            if g == 0.0 { pure.force } else { self.lateral_pure(fz, dfz, alpha, 0.0, friction_scale).force }
-                .value;
+        let uncambered = if g == 0.0 {
+            pure.force
+        } else {
+            self.lateral_pure(fz, dfz, alpha, 0.0, friction_scale).for_moment.force
+        };
         let unbent = l.lateral_weight * uncambered;
         let arm = r0 * (c.s_sz1 + c.s_sz2 * l.lateral / fz0 + (c.s_sz3 + c.s_sz4 * dfz) * g);
         -trail * unbent + residual + arm * l.longitudinal
