@@ -7,7 +7,6 @@
 pub mod clock;
 pub mod description;
 pub mod documentation;
-pub mod elementary;
 pub mod fft;
 pub mod fmi2;
 pub mod host;

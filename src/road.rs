@@ -49,8 +49,7 @@ impl TestRoadTracks {
 pub fn half_sine_bump(x: f64, height: f64, length: f64) -> (f64, f64) {
     if (0.0..=length).contains(&x) {
         let k = std::f64::consts::PI / length;
-        let (sin, cos) = crate::elementary::sin_cos(k * x);
-        (height * sin, height * k * cos)
+        (height * (k * x).sin(), height * k * (k * x).cos())
     } else {
         (0.0, 0.0)
     }
@@ -59,8 +58,8 @@ pub fn half_sine_bump(x: f64, height: f64, length: f64) -> (f64, f64) {
 /// Height [m] and slope [m/m] of a sine road of `amplitude` and `wavelength` that starts at x = 0.
 pub fn sine_wave(x: f64, amplitude: f64, wavelength: f64) -> (f64, f64) {
     if x >= 0.0 {
-        let (sin, cos) = crate::elementary::sin_cos_of_turns(x / wavelength);
-        (amplitude * sin, amplitude * (std::f64::consts::TAU / wavelength) * cos)
+        let k = 2.0 * std::f64::consts::PI / wavelength;
+        (amplitude * (k * x).sin(), amplitude * k * (k * x).cos())
     } else {
         (0.0, 0.0)
     }
@@ -147,16 +146,14 @@ impl TestRoad {
         let reach = passage.reach;
         let x = self.vehicle_speed * (t - reach);
         let v = self.vehicle_speed;
-        // A sine of `period` [m]: one turn per period.
-        let wave = |period: f64| {
-            let (sin, cos) = crate::elementary::sin_cos_of_turns(x / period);
-            (self.height * sin, self.height * (std::f64::consts::TAU / period) * v * cos)
+        let wave = |wavenumber: f64| {
+            (self.height * (wavenumber * x).sin(), self.height * wavenumber * v * (wavenumber * x).cos())
         };
         match self.shape {
             TestRoadShape::External => (0.0, 0.0),
             TestRoadShape::Step => (self.height, 0.0),
-            TestRoadShape::Bump => wave(2.0 * self.length),
-            TestRoadShape::Sine => wave(self.length),
+            TestRoadShape::Bump => wave(std::f64::consts::PI / self.length),
+            TestRoadShape::Sine => wave(2.0 * std::f64::consts::PI / self.length),
         }
     }
 

@@ -33,7 +33,6 @@
 //! forward rolling (sgn V_cx = 1).
 
 use super::{sign, ContactForces, ForceDependencies, TireInput, TireModel, TireQuantity};
-use crate::elementary::{atan, cos, hypot, sin, sin_cos};
 use crate::fmi_enum;
 use std::f64::consts::PI;
 
@@ -306,8 +305,8 @@ struct PureLateralForMoment {
 /// common value of the combined-slip curvatures) skips the inner arctangent, with the same result.
 fn magic_angle(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
-    let curved = if e == 0.0 { bx } else { bx - e * (bx - atan(bx)) };
-    c * atan(curved)
+    let curved = if e == 0.0 { bx } else { bx - e * (bx - bx.atan()) };
+    c * curved.atan()
 }
 
 /// The Magic Formula y = D sin(C atan(B x − E (B x − atan(B x)))) and its load slope, from the slopes
@@ -318,19 +317,19 @@ fn magic(b: Sloped, c: f64, d: Sloped, e: Sloped, x: Sloped) -> Sloped {
     let (curved, curved_slope) = if e.value == 0.0 && e.slope == 0.0 {
         (bx, bx_slope)
     } else {
-        let inner = atan(bx);
+        let inner = bx.atan();
         let curved_slope = bx_slope * (1.0 - e.value + e.value / (1.0 + bx * bx)) - e.slope * (bx - inner);
         (if e.value == 0.0 { bx } else { bx - e.value * (bx - inner) }, curved_slope)
     };
-    let angle = c * atan(curved);
+    let angle = c * curved.atan();
     let angle_slope = c * curved_slope / (1.0 + curved * curved);
-    let (sin, cos) = sin_cos(angle);
+    let (sin, cos) = angle.sin_cos();
     Sloped { value: d.value * sin, slope: d.slope * sin + d.value * cos * angle_slope }
 }
 
 /// The combined-slip weighting cos(C atan(B x − E (B x − atan(B x)))).
 fn weight(b: f64, c: f64, e: f64, x: f64) -> f64 {
-    cos(magic_angle(b, c, e, x))
+    magic_angle(b, c, e, x).cos()
 }
 
 /// cos(atan x) = 1/√(1 + x²), without the two transcendental functions.
@@ -380,7 +379,7 @@ impl MagicFormula {
 
     /// Cornering stiffness Kyα [N/rad] (negative for ISO-sign sets) at load `fz` [N] and camber `camber` [rad].
     pub fn cornering_stiffness(&self, fz: f64, camber: f64) -> f64 {
-        self.cornering_stiffness_at(fz, sin(camber)).value
+        self.cornering_stiffness_at(fz, camber.sin()).value
     }
 
     /// Kyα [N/rad] and its load slope [1/rad] at load `fz` [N] and γ* = sin γ = `g`. sin(2 atan u) =
@@ -397,7 +396,7 @@ impl MagicFormula {
                     let v = 1.0 + u * u;
                     (2.0 * u / v, 2.0 * (1.0 - u * u) / (v * v) * u_per_load)
                 } else {
-                    let (sin, cos) = sin_cos(c.p_ky4 * atan(u));
+                    let (sin, cos) = (c.p_ky4 * u.atan()).sin_cos();
                     (sin, cos * c.p_ky4 / (1.0 + u * u) * u_per_load)
                 };
                 Sloped {
@@ -419,12 +418,12 @@ impl MagicFormula {
         let mut slip = MagicFormulaSlip {
             kappa,
             alpha,
-            g: sin(camber),
-            cos_alpha: cos(alpha),
+            g: camber.sin(),
+            cos_alpha: alpha.cos(),
             longitudinal_weight_slope,
             lateral_weight_slope,
             weights: None,
-            slip_induced_shape: cos_atan(c.r_vy4 * alpha) * sin(c.r_vy5 * atan(c.r_vy6 * kappa)),
+            slip_induced_shape: cos_atan(c.r_vy4 * alpha) * (c.r_vy5 * (c.r_vy6 * kappa).atan()).sin(),
         };
         if c.r_ex2 == 0.0 && c.r_ey2 == 0.0 && c.r_hy2 == 0.0 {
             slip.weights = Some(self.weights(&slip, 0.0));
@@ -575,7 +574,7 @@ impl MagicFormula {
             / friction_scale;
         let dt = fz * (r0 / fz0) * (c.q_dz1 + c.q_dz2 * dfz) * (1.0 + c.q_dz3 * g.abs() + c.q_dz4 * g * g);
         let et = (c.q_ez1 + c.q_ez2 * dfz + c.q_ez3 * dfz * dfz)
-            * (1.0 + (c.q_ez4 + c.q_ez5 * g) * (2.0 / PI) * atan(bt * c.q_cz1 * trail_slip));
+            * (1.0 + (c.q_ez4 + c.q_ez5 * g) * (2.0 / PI) * (bt * c.q_cz1 * trail_slip).atan());
         let pure = &l.pure;
         let br = c.q_bz9 / friction_scale + c.q_bz10 * pure.stiffness_factor * c.p_cy1;
         let camber_residual = (c.q_dz8 + c.q_dz9 * dfz + (c.q_dz10 + c.q_dz11 * dfz) * g.abs()) * g;
@@ -585,7 +584,7 @@ impl MagicFormula {
             + pure.horizontal_shift
             + if stiffness != 0.0 { pure.vertical_shift / stiffness } else { 0.0 };
         let slip_ratio = if stiffness != 0.0 { l.longitudinal_stiffness / stiffness * s.kappa } else { 0.0 };
-        let equivalent = |a: f64| hypot(a, slip_ratio) * sign(a);
+        let equivalent = |a: f64| a.hypot(slip_ratio) * sign(a);
         let trail = weight(bt, c.q_cz1, et, equivalent(trail_slip)) * dt * s.cos_alpha;
         let residual = dr * cos_atan(br * equivalent(residual_slip));
         // The side force without camber: the pure one itself at zero camber.

@@ -175,13 +175,7 @@ pub fn trail_moment(trail: f64, lateral: f64) -> f64 {
 /// ISO slip angle [rad] from the wheel-centre velocity in wheel axes [m/s]. Below `min_speed` [m/s] the
 /// forward speed is replaced by `min_speed` (> 0), so a wheel at rest has a finite slip angle.
 pub fn iso_slip_angle(longitudinal_velocity: f64, lateral_velocity: f64, min_speed: f64) -> f64 {
-    let forward = longitudinal_velocity.abs().max(min_speed);
-    // atan2 of a positive x is atan(y/x): one rounding more, one libm call less.
-    if forward > 0.0 {
-        crate::elementary::atan(lateral_velocity / forward)
-    } else {
-        lateral_velocity.atan2(forward)
-    }
+    lateral_velocity.atan2(longitudinal_velocity.abs().max(min_speed))
 }
 
 /// ISO longitudinal slip [1] from the rolling speed ω r_e [m/s] and the forward speed of the wheel centre
