@@ -176,14 +176,11 @@ impl Terms {
     /// The nonzero entries of `row`; a station's rows have at most [`STATION_TERMS`].
     fn of_row<const N: usize>(row: &SVector<f64, N>) -> Self {
         let mut terms = Terms::default();
-        let nonzero = row.iter().enumerate().filter(|(_, c)| **c != 0.0);
-        for (slot, (i, &c)) in terms.terms.iter_mut().zip(nonzero) {
+        let mut nonzero = row.iter().enumerate().filter(|(_, c)| **c != 0.0);
+        for (slot, (i, &c)) in terms.terms.iter_mut().zip(nonzero.by_ref()) {
             *slot = (i, c);
         }
-        assert!(
-            row.iter().filter(|c| **c != 0.0).count() <= STATION_TERMS,
-            "a station row has at most {STATION_TERMS} terms"
-        );
+        assert!(nonzero.next().is_none(), "a station row has at most {STATION_TERMS} terms");
         terms
     }
 
